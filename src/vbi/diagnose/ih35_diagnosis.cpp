@@ -18,6 +18,7 @@
 
 #include "vbi/core/error.hpp"
 #include "vbi/core/units.hpp"
+#include "vbi/observe/gnuplot.hpp"
 #include "vbi/report/study_output.hpp"
 #include "vbi/road/profile_spec.hpp"
 
@@ -149,6 +150,24 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
                [=](const std::vector<double>& x) {
                  return ScaleBoards(nfeat, scales, origin, [&](std::size_t) { return std::array{x[2], x[1], x[0]}; });
                }});
+  // The report's own explanation (ch. 11): "the wheel load transducers were standing slightly
+  // above the surrounding pavement by perhaps 1/8 to 1/4 inch in the wheel paths" — the flexible
+  // pavement rutted ~1/4 in around the rigid, grouted frames. One height h for every transducer;
+  // the geometry is not fitted: the Model 880's top is 22 in along travel (ch. 5: 22 x 54 in in
+  // plan), centred on its 18-in effective platform.
+  {
+    const double frame = 22 * kIn;
+    CandidateEffect e{"transducer_proud",
+                      "every transducer's 22-in top (ch. 5) standing h above the rutted pavement around it "
+                      "(ch. 11: 'perhaps 1/8 to 1/4 inch'), both paths, every profile",
+                      {{"height", "in", 1 / kIn, -0.25 * kIn, 0.5 * kIn, 0.125 * kIn}},
+                      [=](const std::vector<double>& x) {
+                        return ScaleBoards(nfeat, scales, origin, [&](std::size_t k) {
+                          return std::array{-0.5 * (frame - scales[k].platform), frame, x[0]};
+                        });
+                      }};
+    c.push_back(std::move(e));
+  }
   // One height per scale: the platform (its own length, at its own station) proud of (h > 0) or
   // below (h < 0) the pavement around it, each scale its own h, the same in every profile and run
   // (the frames were grouted in one by one, ch. 5-6). Starts: flat, and a common height of
@@ -276,23 +295,36 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
     ElementLoads(m, key.first, e.axles, e.tandems);
     vehicles.push_back(e);
   }
+  // Friction on every element: slip force (Coulomb) or envelope (Fancher's leaf law, approached
+  // over the rate length beta) = ratio x the element's static wheel load. Both forms are
+  // "suspension_friction" (two forms of one effect are not rivals); the leaf form is the one the
+  // report's trucks have (leaf springs on every class, ch. 12) and pays for beta in the BIC.
+  auto friction = [=](double ratio, double beta) {
+    ModelOverlay o;
+    for (const auto& v : vehicles) {
+      auto put = [&](const std::string& el, std::size_t k, double load) {
+        const std::string key = fmt::format("vehicle:{}.{}[{}].friction", v.stem, el, k);
+        o.Set(key + ".kind", beta > 0 ? "\"leaf\"" : "\"coulomb\"", origin);
+        o.Set(key + ".force", fmt::format("{:.6g} N", ratio * load), origin);
+        if (beta > 0) o.Set(key + ".rate_length", fmt::format("{:.6g} m", beta), origin);
+      };
+      for (std::size_t k = 0; k < v.axles.size(); ++k) put("axle", k, v.axles[k]);
+      for (std::size_t k = 0; k < v.tandems.size(); ++k) put("tandem", k, v.tandems[k]);
+    }
+    return o;
+  };
   c.push_back({"suspension_friction",
                "Coulomb friction on every suspension spring of every axle and tandem of every vehicle, "
                "slip force = ratio x the element's static wheel load",
                {{"ratio", "%", 100, 0.0, 0.15, 0.03}},
-               [=](const std::vector<double>& x) {
-                 ModelOverlay o;
-                 for (const auto& v : vehicles) {
-                   auto put = [&](const std::string& el, std::size_t k, double load) {
-                     const std::string key = fmt::format("vehicle:{}.{}[{}].friction", v.stem, el, k);
-                     o.Set(key + ".kind", "\"coulomb\"", origin);
-                     o.Set(key + ".force", fmt::format("{:.6g} N", x[0] * load), origin);
-                   };
-                   for (std::size_t k = 0; k < v.axles.size(); ++k) put("axle", k, v.axles[k]);
-                   for (std::size_t k = 0; k < v.tandems.size(); ++k) put("tandem", k, v.tandems[k]);
-                 }
-                 return o;
-               }});
+               [=](const std::vector<double>& x) { return friction(x[0], 0.0); }});
+  c.push_back({"suspension_friction",
+               "leaf-spring friction (Fancher) on every axle and tandem of every vehicle: envelope "
+               "+-ratio x the element's static wheel load, approached over the rate length",
+               {{"ratio", "%", 100, 0.0, 0.15, 0.05},
+                {"rate_length", "in", 1 / kIn, 0.01 * kIn, 1.0 * kIn, 0.1 * kIn}},
+               [=](const std::vector<double>& x) { return friction(x[0], x[1]); },
+               {{0.03, 0.05 * kIn}, {0.08, 0.05 * kIn}, {0.08, 0.3 * kIn}}});
   c.push_back({"wheel_nonuniformity",
                "once-per-revolution radial force of every wheel, amplitude = ratio x static wheel load "
                "(rolling radius 20 in, phase 0 at the start)",
@@ -720,6 +752,79 @@ Ih35Diagnosis DiagnoseIh35(const fs::path& experiment, const ModelOverlay& base,
 // ---------------------------------------------------------------------------------------------
 // Output.
 
+namespace {
+// by_scale.csv / .gp / .svg: the mean dynamic component of each scale, measured against the
+// nominal and the fitted model, per speed, fit cells (top row) and held-out cells (bottom row) —
+// where along the section the model misses and what the named effect changes. Returns the
+// report's line (the figure, or why it is missing).
+std::string WriteByScale(const Ih35Diagnosis& d, OutputDir& out) {
+  const auto& o = d.options;
+  std::vector<std::string> scales = kLeft;
+  scales.insert(scales.end(), kRight.begin(), kRight.end());
+  struct Row { double obs = 0, nom = 0, fit = 0; int n = 0; };
+  const std::vector<std::pair<std::string, std::vector<int>>> sets{{"fit", o.fit_roughness},
+                                                                   {"validation", o.validate_roughness}};
+  std::map<std::tuple<std::string, int, std::string>, Row> rows;
+  for (const auto& [which, rough] : sets)
+    for (const auto& [k, ob] : d.observed) {
+      if (!Contains(rough, k.roughness)) continue;
+      auto n = d.nominal.predicted_pct.find(k);
+      auto f = d.fitted.predicted_pct.find(k);
+      if (n == d.nominal.predicted_pct.end() || f == d.fitted.predicted_pct.end()) continue;
+      Row& r = rows[{which, k.speed_mph, k.scale}];
+      r.obs += ob.mean_pct, r.nom += n->second, r.fit += f->second, ++r.n;
+    }
+  std::vector<int> speeds;
+  for (int s : kSpeeds)
+    for (const auto& [key, r] : rows)
+      if (std::get<1>(key) == s && std::find(speeds.begin(), speeds.end(), s) == speeds.end()) speeds.push_back(s);
+  {
+    std::ofstream f(out.File("by_scale.csv"));
+    f << "cells,speed_mph,scale,index,n,measured_pct,nominal_pct,fitted_pct\n";
+    for (const auto& [which, rough] : sets)
+      for (int s : speeds)
+        for (std::size_t i = 0; i < scales.size(); ++i) {
+          auto it = rows.find({which, s, scales[i]});
+          if (it == rows.end() || !it->second.n) continue;
+          const Row& r = it->second;
+          f << fmt::format("{},{},{},{},{},{:.2f},{:.2f},{:.2f}\n", which, s, scales[i], i, r.n, r.obs / r.n,
+                           r.nom / r.n, r.fit / r.n);
+        }
+  }
+  if (speeds.empty()) return "by_scale.csv: no cells, no figure";
+  const std::string effect = d.effects.empty() ? "none named" : fmt::format("{}", fmt::join(d.effects, " + "));
+  {
+    std::ofstream gp(out.File("by_scale.gp"));
+    fmt::print(gp, "# by_scale.gp — written by vbi diagnose --measured-scales; run: gnuplot by_scale.gp\n");
+    fmt::print(gp, "set terminal svg size {},{} dynamic enhanced font 'Helvetica,10' background rgb 'white'\n",
+               360 * speeds.size(), 720);
+    fmt::print(gp, "set output 'by_scale.svg'\nset datafile separator ','\nset grid lc rgb '#dddddd'\n");
+    fmt::print(gp, "set key below horizontal\nset xrange [-0.5:{}]\nset ylabel 'mean dynamic component [% of static]'\n",
+               scales.size() - 0.5);
+    std::string tics;
+    for (std::size_t i = 0; i < scales.size(); ++i) tics += fmt::format("{}'{}' {}", i ? ", " : "", scales[i], i);
+    fmt::print(gp, "set xtics ({})\nset xlabel 'scale (left path 1L-7L, right 1R-4R)'\n", tics);
+    fmt::print(gp, "set multiplot layout 2,{} title \"{}\"\n", speeds.size(),
+               GnuplotText("IH-35 scale readings: measured vs model, mean over the axles (fitted: " + effect + ")"));
+    for (const auto& [which, rough] : sets)
+      for (int s : speeds) {
+        fmt::print(gp, "set title \"{}\"\n",
+                   GnuplotText(fmt::format("{} mph, {} cells (R-{})", s, which == "fit" ? "fit" : "held-out",
+                                           fmt::join(rough, ", R-"))));
+        const std::string sel = fmt::format("(strcol(1) eq '{}' && $2 == {} ? $4 : NaN)", which, s);
+        fmt::print(gp, "plot 'by_scale.csv' skip 1 using {}:6 with linespoints pt 7 lw 2 lc rgb '#b03a2e' title 'measured', "
+                       "'' skip 1 using {}:7 with linespoints pt 6 lw 1 dt 2 lc rgb '#7f7f7f' title 'nominal', "
+                       "'' skip 1 using {}:8 with linespoints pt 5 lw 2 lc rgb '#1f5fa8' title 'fitted'\n",
+                   sel, sel, sel);
+      }
+    fmt::print(gp, "unset multiplot\n");
+  }
+  const std::string failure = RunGnuplot(out.staging(), "by_scale.gp");
+  return failure.empty() ? "![by_scale.svg](by_scale.svg)"
+                         : fmt::format("by_scale.svg skipped: {} (by_scale.gp is written)", failure);
+}
+}  // namespace
+
 void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
   const auto& o = d.options;
   // The comparisons, each into its own sub-folder.
@@ -964,8 +1069,17 @@ void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
   fmt::print(md, "## 2. Candidates (fit on R-{} only)\n\n", fmt::join(o.fit_roughness, ", R-"));
   for (std::size_t ri = 0; ri < d.rounds.size(); ++ri) {
     const auto& r = d.rounds[ri];
-    fmt::print(md, "**Round {}** — {}\n\n| candidate | parameters | NRMSE | BIC | ΔBIC | evaluations | s |\n|---|---|---:|---:|---:|---:|---:|\n",
-               ri + 1, r.decision.reason);
+    std::string runner;
+    if (r.decision.runner_up >= 0) {
+      const std::string& ru = r.candidates[r.decision.runner_up].effect.name;
+      runner = fmt::format("; runner-up {} at ΔBIC {:.1f}", ru, r.decision.margin);
+      // Two effects within 2 BIC points fit the readings equally well: say so, whichever is named.
+      if (r.decision.margin < 2 && r.decision.named >= 0 && r.candidates[r.decision.named].effect.name != "none")
+        runner += fmt::format(" — within 2 BIC points: the readings do not tell {} from {}; other evidence "
+                              "(a survey, the report's text) must", r.candidates[r.decision.best].effect.name, ru);
+    }
+    fmt::print(md, "**Round {}** — {}{}\n\n| candidate | parameters | NRMSE | BIC | ΔBIC | evaluations | s |\n|---|---|---:|---:|---:|---:|---:|\n",
+               ri + 1, r.decision.reason, runner);
     for (const auto& c : r.candidates) {
       std::string ps;
       for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k)
@@ -991,8 +1105,9 @@ void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
   }
   fmt::print(md, "`scale_platform` is the platform's own dynamics (a mass on its load cells, read through a "
                  "second-order stage), bounded by the Model 880 of ch. 5 (f_p >= 300 Hz); a platform sitting "
-                 "proud of or below the pavement is `scale_heights` (one height per scale) or `scale_frame_patch` "
-                 "with offset ≈ 0 and length ≈ 18 in.\n\n");
+                 "proud of or below the pavement is `transducer_proud` (every transducer's 22-in top, one height: "
+                 "the report's own explanation, ch. 11), `scale_heights` (one height per platform) or "
+                 "`scale_frame_patch` (any shape).\n\n");
 
   // Before / after.
   fmt::print(md, "## 3. Before and after\n\n| cells | speed | within 10 %: nominal | fitted | DYMOL | mean dynamic: measured | nominal | fitted | RMS per cell: nominal | fitted |\n|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
@@ -1014,6 +1129,8 @@ void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
                  "scales). Mean dynamic: left scales, replicate means (Appendix C) and the model's platform "
                  "averages. RMS per cell: predicted − measured mean dynamic component, % points. DYMOL's "
                  "92 / 82 / 53 are over all four roughnesses. Per class: `cell_rms.csv`, `table10_validation.csv`.\n\n");
+  fmt::print(md, "Mean dynamic component per scale (`by_scale.csv`), measured, nominal and fitted:\n\n{}\n\n",
+             WriteByScale(d, out));
   fmt::print(md, "## 4. Validation cells: Table 10 and the means (nominal)\n\n{}\n\n## 5. Validation cells (fitted)\n\n{}\n\n"
                  "## 6. Fit cells (nominal)\n\n{}\n\n## 7. Fit cells (fitted)\n\n{}\n",
              md_nv, md_fv, md_nf, md_ff);

@@ -96,6 +96,43 @@ TEST(ScaleDiagnosis, ReducedIh35FitOnR1BeatsNominalOnHeldOutRoughness) {
   EXPECT_LT(d.evaluations, 200);
 }
 
+// The report's own explanation (ch. 11): the transducers stood "slightly above the surrounding
+// pavement by perhaps 1/8 to 1/4 inch". Fitted on the Class I R-1 readings at 30 mph alone (one
+// parameter, the 22-in transducer top of ch. 5), the height must land in that band — the fit
+// knows nothing of the text — and, unchanged, lower the RMS on the held-out R-2..R-4 cells.
+// (2026-12-16: 0.172 +- 0.029 in; held-out RMS 26.5 -> 23.2 %; 0.135 +- 0.033 in on all classes
+// and speeds with the objective "means", docs/ih35.md.)
+TEST(ScaleDiagnosis, TransducerHeightFittedOnR1FallsInTheReportsBand) {
+  Ih35DiagnoseOptions o;
+  o.objective = "cells";
+  o.observations = kRoot / "experiments/data/i35/observations.csv";
+  o.only_classes = {"I"};
+  o.only_speeds = {30};
+  o.only_candidates = {"transducer_proud"};
+  o.max_effects = 1;
+  o.threads = 2;
+  const Ih35Diagnosis d = DiagnoseIh35(kRoot / "experiments/i35_pavement.toml", {}, o);
+  ASSERT_EQ(d.effects.size(), 1u);
+  EXPECT_EQ(d.effects[0], "transducer_proud");
+  const Ih35Candidate* c = nullptr;
+  for (const auto& k : d.rounds.at(0).candidates)
+    if (k.effect.name == "transducer_proud") c = &k;
+  ASSERT_NE(c, nullptr);
+  const double h_in = c->fit.x.at(0) / 0.0254;
+  EXPECT_GE(h_in, 0.125);
+  EXPECT_LE(h_in, 0.25);
+  EXPECT_LT(c->fit.sigma.at(0) / 0.0254, 0.06);  // determined, not a trade-off
+  EXPECT_LT(ScaleRms(d.observed, d.fitted, {2, 3, 4}, 30), ScaleRms(d.observed, d.nominal, {2, 3, 4}, 30));
+  // Its geometry: one 22-in board per scale, 2 in ahead of the 18-in platform, in every profile.
+  int boards = 0;
+  for (const auto& e : d.updated_overlay.entries())
+    if (e.key.find(".length") != std::string::npos) {
+      ++boards;
+      EXPECT_EQ(e.value, "0.5588 m");
+    }
+  EXPECT_EQ(boards, 4 * 9);  // four profiles x nine scales
+}
+
 TEST(ScaleDiagnosis, UnknownObjectiveIsAnInputError) {
   Ih35DiagnoseOptions o;
   o.observations = kRoot / "experiments/data/i35/observations.csv";
