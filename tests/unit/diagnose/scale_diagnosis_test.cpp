@@ -69,22 +69,26 @@ TEST(ScaleDiagnosis, BiasAndScatterAddUpToTheRms) {
   EXPECT_NEAR(ScaleRms(obs, e, {1}), std::sqrt(58.0), 1e-12);
 }
 
-// The CI version of issue 7: Class I at 30 mph, the scale-frame patch alone, fitted on R-1; on
-// R-2..R-4 (never seen by the fit) the fitted model's cell RMS and mean bias must be smaller.
-// Objective "cells": one class at one speed leaves 9 scale x speed groups of 2 axles each, too
-// few for the default "means" objective to name a 3-parameter effect (the full run has 27
-// groups of 17 axles).
-TEST(ScaleDiagnosis, ReducedIh35FitOnR1BeatsNominalOnHeldOutRoughness) {
+// The reduced diagnosis of the CI: Class I at 30 mph, one candidate, one effect at most, objective
+// "cells" (one class at one speed leaves 9 scale x speed groups of 2 axles each, too few for the
+// default "means" objective; the full run has 27 groups of 17 axles).
+Ih35Diagnosis ReducedDiagnosis(const std::string& candidate, int max_iterations = 8) {
   Ih35DiagnoseOptions o;
   o.objective = "cells";
   o.observations = kRoot / "experiments/data/i35/observations.csv";
   o.only_classes = {"I"};
   o.only_speeds = {30};
-  o.only_candidates = {"scale_frame_patch"};
+  o.only_candidates = {candidate};
   o.max_effects = 1;
-  o.max_iterations = 5;
+  o.max_iterations = max_iterations;
   o.threads = 2;
-  const Ih35Diagnosis d = DiagnoseIh35(kRoot / "experiments/i35_pavement.toml", {}, o);
+  return DiagnoseIh35(kRoot / "experiments/i35_pavement.toml", {}, o);
+}
+
+// The CI version of issue 7: Class I at 30 mph, the scale-frame patch alone, fitted on R-1; on
+// R-2..R-4 (never seen by the fit) the fitted model's cell RMS and mean bias must be smaller.
+TEST(ScaleDiagnosis, ReducedIh35FitOnR1BeatsNominalOnHeldOutRoughness) {
+  const Ih35Diagnosis d = ReducedDiagnosis("scale_frame_patch", 5);
   ASSERT_EQ(d.effects.size(), 1u);
   EXPECT_EQ(d.effects[0], "scale_frame_patch");
   EXPECT_LT(d.final_nrmse, d.baseline_nrmse);
@@ -103,15 +107,7 @@ TEST(ScaleDiagnosis, ReducedIh35FitOnR1BeatsNominalOnHeldOutRoughness) {
 // (2026-12-16: 0.172 +- 0.029 in; held-out RMS 26.5 -> 23.2 %; 0.135 +- 0.033 in on all classes
 // and speeds with the objective "means", docs/ih35.md.)
 TEST(ScaleDiagnosis, TransducerHeightFittedOnR1FallsInTheReportsBand) {
-  Ih35DiagnoseOptions o;
-  o.objective = "cells";
-  o.observations = kRoot / "experiments/data/i35/observations.csv";
-  o.only_classes = {"I"};
-  o.only_speeds = {30};
-  o.only_candidates = {"transducer_proud"};
-  o.max_effects = 1;
-  o.threads = 2;
-  const Ih35Diagnosis d = DiagnoseIh35(kRoot / "experiments/i35_pavement.toml", {}, o);
+  const Ih35Diagnosis d = ReducedDiagnosis("transducer_proud");
   ASSERT_EQ(d.effects.size(), 1u);
   EXPECT_EQ(d.effects[0], "transducer_proud");
   const Ih35Candidate* c = nullptr;
