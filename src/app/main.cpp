@@ -78,11 +78,13 @@ std::string KindOf(const std::string& file) {
   return ConfigDocument::Load(file).Root().StringOr("kind", "");
 }
 
-// The overlay of the command line: --overlay files in order, then --set entries (later win).
+// The overlay of the command line: --overlay files in order, then --unset and --set entries
+// (later win; removals are applied before values, core/overlay.hpp).
 ModelOverlay CommandLineOverlay(const std::vector<std::string>& overlay_files,
-                                const std::vector<std::string>& sets) {
+                                const std::vector<std::string>& sets, const std::vector<std::string>& unsets) {
   ModelOverlay o;
   for (const auto& f : overlay_files) o.Merge(ReadOverlayFile(f));
+  for (const auto& k : unsets) o.Unset(k, "--unset");
   for (const auto& s : sets) SetFromCommandLine(o, s);
   return o;
 }
@@ -352,7 +354,8 @@ int CmdSynthesize(const fs::path& experiment, const ModelOverlay& overlay, const
       fmt::format("noise {} of each channel's RMS (Gaussian, seed {}), sample rate {} Hz, clock offset {} s",
                   so.noise, so.seed, so.rate, so.clock_offset)};
   for (const auto& e : overlay.entries())
-    header.push_back(fmt::format("hidden effect: {} = {}", e.FullKey(), e.value));
+    header.push_back(e.unset ? fmt::format("hidden effect: unset {}", e.FullKey())
+                             : fmt::format("hidden effect: {} = {}", e.FullKey(), e.value));
   if (overlay.empty()) header.push_back("hidden effect: none");
   so.header = header;
   const std::string text = SyntheticCsv(m, out, so);
@@ -377,7 +380,7 @@ int main(int argc, char** argv) {
   std::string file, out_dir, dt_text, bridge_form, integrator;
   bool force = false, quiet = false;
   int threads = 0, n_modes = 0, repeat = 20;
-  std::vector<std::string> only_runs, files, sets, overlay_files;
+  std::vector<std::string> only_runs, files, sets, unsets, overlay_files;
 
   CLI::App* run = app.add_subcommand("run", "simulate an experiment and write its report");
   run->add_option("experiment", file, "experiment file (experiments/*.toml), or an overlay file naming one")
@@ -386,6 +389,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run->add_option("--set", sets, "set a model value, KEY=VALUE, e.g. \"bridge.damping.ratio=3 %\" "
                                  "(repeatable; wins over --overlay)")->allow_extra_args(false);
+  run->add_option("--unset", unsets, "remove a model key if present, KEY (repeatable; before --set)")->allow_extra_args(false);
   CLI::Option* run_out = run->add_option("--out", out_dir, "output folder (default out/<experiment name>)");
   run->add_flag("--force", force, "overwrite an existing output folder");
   run->add_option("--run", only_runs, "simulate only these runs (by name, or a glob: 'N_*')");
@@ -427,6 +431,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   check->add_option("--set", sets, "set a model value of the experiments checked, KEY=VALUE")
       ->allow_extra_args(false);
+  check->add_option("--unset", unsets, "remove a model key if present, KEY (repeatable; before --set)")->allow_extra_args(false);
 
   CLI::App* bench = app.add_subcommand("bench", "time one crossing, solve only");
   bench->add_option("experiment", file, "experiment file")->required();
@@ -450,6 +455,7 @@ int main(int argc, char** argv) {
   diagnose->add_option("--objective", scale_objective, "with --measured-scales: fit the scale x speed means (means, default) or every cell (cells)");
   diagnose->add_option("--overlay", overlay_files, "apply an overlay file first")->allow_extra_args(false)->check(CLI::ExistingFile);
   diagnose->add_option("--set", sets, "set a model value first, KEY=VALUE")->allow_extra_args(false);
+  diagnose->add_option("--unset", unsets, "remove a model key if present, KEY (repeatable; before --set)")->allow_extra_args(false);
   diagnose->add_option("--candidates", candidates_only, "try only these candidates (default: all)");
   diagnose->add_option("--out", out_dir, "output folder (default out/diagnose_<experiment>)");
   diagnose->add_flag("--force", force, "overwrite an existing output folder");
@@ -462,6 +468,7 @@ int main(int argc, char** argv) {
   synth->add_option("experiment", file, "experiment file")->required()->check(CLI::ExistingFile);
   synth->add_option("--run", only_runs, "run name")->required();
   synth->add_option("--set", sets, "hidden effect: set a model value, KEY=VALUE")->allow_extra_args(false);
+  synth->add_option("--unset", unsets, "remove a model key if present, KEY (repeatable; before --set)")->allow_extra_args(false);
   synth->add_option("--integrator", integrator, "override the integrator")->check(CLI::IsMember({"newmark", "cvode"}));
   synth->add_option("--dt", dt_text, "override the time step, with unit");
   synth->add_option("--bridge-form", bridge_form, "override the bridge form")->check(CLI::IsMember({"fe", "modal"}));
@@ -513,7 +520,7 @@ int main(int argc, char** argv) {
       if (!plots_mode.empty()) sets.push_back("experiment.report.plots=" + plots_mode);
       if (png) sets.push_back("experiment.report.png=true");
       if (!units.empty()) sets.push_back("experiment.output.units=" + units);
-      const auto [experiment, overlay] = ExperimentAndOverlay(file, CommandLineOverlay(overlay_files, sets));
+      const auto [experiment, overlay] = ExperimentAndOverlay(file, CommandLineOverlay(overlay_files, sets, unsets));
       return CmdRun(experiment, overlay, out_dir, force, o, threads, quiet);
     }
     if (modes->parsed()) return CmdModes(file, out_dir, force, n_modes, units);
@@ -522,13 +529,13 @@ int main(int argc, char** argv) {
       fmt::print("{}", keys_markdown ? KeyReferenceMarkdown() : KeyReferenceText(keys_kind));
       return 0;
     }
-    if (check->parsed()) return CmdCheck(files, CommandLineOverlay(overlay_files, sets));
+    if (check->parsed()) return CmdCheck(files, CommandLineOverlay(overlay_files, sets, unsets));
     if (bench->parsed()) {
       o.only_runs = only_runs;
       return CmdBench(file, o, only_runs.front(), repeat);
     }
     if (diagnose->parsed()) {
-      const auto [experiment, overlay] = ExperimentAndOverlay(file, CommandLineOverlay(overlay_files, sets));
+      const auto [experiment, overlay] = ExperimentAndOverlay(file, CommandLineOverlay(overlay_files, sets, unsets));
       if (!measured_scales.empty())
         return CmdDiagnoseScales(experiment, overlay, measured_scales, fit_profiles, validate_profiles,
                                  scale_classes, scale_speeds, out_dir, force, o, candidates_only,
@@ -542,7 +549,7 @@ int main(int argc, char** argv) {
       for (int i = 1; i < argc; ++i) cmd += std::string(" ") + (std::string(argv[i]).find(' ') != std::string::npos ? "\"" + std::string(argv[i]) + "\"" : argv[i]);
       std::stringstream ss(channel_text);
       for (std::string c; std::getline(ss, c, ',');) if (!c.empty()) so.channels.push_back(c);
-      return CmdSynthesize(file, CommandLineOverlay({}, sets), only_runs.front(), o, so, out_file, force, cmd);
+      return CmdSynthesize(file, CommandLineOverlay({}, sets, unsets), only_runs.front(), o, so, out_file, force, cmd);
     }
   } catch (const InputError& e) {
     fmt::print(std::cerr, "error: {}\n", e.what());

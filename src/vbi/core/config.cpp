@@ -532,6 +532,29 @@ std::string ApplyEntry(detail::ConfigContext& ctx, const OverlayEntry& e) {
     return err.what();
   }
   if (steps.empty()) return "no key path";
+  if (e.unset) {  // remove the key if it is there; a missing key or table is nothing to remove
+    toml::table* t = &ctx.root;
+    for (std::size_t si = 0; si < steps.size(); ++si) {
+      const KeyStep& s = steps[si];
+      toml::node* n = t->get(s.name);
+      if (!n) return {};
+      if (si + 1 == steps.size() && s.indices.empty()) {
+        Unregister(ctx, *n);
+        t->erase(s.name);
+        return {};
+      }
+      for (std::size_t ii = 0; ii < s.indices.size(); ++ii) {
+        toml::array* a = n->as_array();
+        if (!a || s.indices[ii] >= a->size()) return {};
+        if (si + 1 == steps.size() && ii + 1 == s.indices.size())
+          return fmt::format("an element of the array {} cannot be removed (only a key of a table)", s.name);
+        n = &(*a)[s.indices[ii]];
+      }
+      if (!n->is_table()) return {};
+      t = n->as_table();
+    }
+    return {};
+  }
   const NodeOrigin o{e.origin, e.target, e.base};
   const toml::table holder = ParseValueText(e.value);
   const toml::node& value = *holder.get("v");

@@ -96,7 +96,33 @@ std::vector<KeyStep> ParseKeyPath(std::string_view text, std::string_view origin
 
 std::string OverlayEntry::Describe() const {
   const std::string lead = origin.starts_with("--") || origin.empty() ? origin + " " : origin + ": ";
+  if (unset) return origin == "--unset" ? "--unset " + FullKey() : fmt::format("{}unset {}", lead, FullKey());
   return fmt::format("{}{} = {}", lead, FullKey(), TomlValueText(value));
+}
+
+namespace {
+void Place(std::vector<OverlayEntry>& entries, OverlayEntry e) {
+  for (OverlayEntry& o : entries)
+    if (o.target == e.target && o.key == e.key) {
+      o = std::move(e);
+      return;
+    }
+  entries.push_back(std::move(e));
+}
+}  // namespace
+
+ModelOverlay& ModelOverlay::Unset(std::string_view full_key, std::string origin) {
+  OverlayEntry e;
+  const std::string problem = TargetKeyProblem(full_key, e.target, e.key);
+  if (!problem.empty()) {
+    const std::string lead = origin.starts_with("--") || origin.empty() ? origin + " " : origin + ": ";
+    throw InputError(origin == "--unset" ? fmt::format("--unset {}: {}", full_key, problem)
+                                         : fmt::format("{}unset {}: {}", lead, full_key, problem));
+  }
+  e.origin = std::move(origin);
+  e.unset = true;
+  Place(entries_, std::move(e));
+  return *this;
 }
 
 ModelOverlay& ModelOverlay::Set(std::string_view full_key, std::string value, std::string origin,
@@ -110,18 +136,12 @@ ModelOverlay& ModelOverlay::Set(std::string_view full_key, std::string value, st
   e.value = std::move(value);
   e.origin = std::move(origin);
   e.base = std::move(base);
-  for (OverlayEntry& o : entries_)
-    if (o.target == e.target && o.key == e.key) {
-      o = std::move(e);
-      return *this;
-    }
-  entries_.push_back(std::move(e));
+  Place(entries_, std::move(e));
   return *this;
 }
 
 ModelOverlay& ModelOverlay::Merge(const ModelOverlay& other) {
-  for (const OverlayEntry& e : other.entries_)
-    Set(e.FullKey(), e.value, e.origin, e.base);
+  for (const OverlayEntry& e : other.entries_) Place(entries_, e);
   if (experiment_.empty()) experiment_ = other.experiment_;
   if (description_.empty()) description_ = other.description_;
   return *this;
@@ -131,8 +151,9 @@ std::vector<OverlayEntry> ModelOverlay::EntriesFor(std::string_view kind,
                                                    std::string_view file_stem) const {
   std::vector<OverlayEntry> out;
   const std::string one = "vehicle:" + std::string(file_stem);
-  for (const OverlayEntry& e : entries_)
-    if (e.target == kind || (kind == "vehicle" && e.target == one)) out.push_back(e);
+  for (const bool removals : {true, false})
+    for (const OverlayEntry& e : entries_)
+      if (e.unset == removals && (e.target == kind || (kind == "vehicle" && e.target == one))) out.push_back(e);
   return out;
 }
 
@@ -159,6 +180,22 @@ ModelOverlay ReadOverlayFile(const std::filesystem::path& file) {
   o.set_description(root.StringOr("description", ""));
   if (root.Has("experiment")) o.set_experiment(root.Path("experiment"));
   const std::filesystem::path base = file.parent_path().empty() ? "." : file.parent_path();
+  auto unset = root.OptionalTable("unset");
+  if (unset) {
+    for (const std::string& key : unset->Keys()) {
+      std::string target, path;
+      const std::string problem = TargetKeyProblem(key, target, path);
+      if (!problem.empty()) {
+        unset->Error(key, problem);
+        continue;
+      }
+      if (unset->TomlText(key) != "true") {
+        unset->Error(key, "expected true (\"key.path\" = true removes the key)");
+        continue;
+      }
+      o.Unset(key, fmt::format("{}:{}", file.string(), unset->LineOf(key)));
+    }
+  }
   if (auto set = root.OptionalTable("set")) {
     for (const std::string& key : set->Keys()) {
       std::string target, path;
@@ -171,7 +208,7 @@ ModelOverlay ReadOverlayFile(const std::filesystem::path& file) {
       }
       o.Set(key, set->TomlText(key), fmt::format("{}:{}", file.string(), set->LineOf(key)), base);
     }
-  } else {
+  } else if (!unset) {
     root.Error("set", "missing; expected a [set] table of \"key.path\" = value entries");
   }
   doc.Finish();
@@ -192,14 +229,21 @@ std::string OverlayFileText(const ModelOverlay& overlay, const std::filesystem::
     if (rel.empty()) rel = overlay.experiment();
     text += "experiment = " + TomlQuote(rel.generic_string()) + "\n";
   }
-  text += "\n[set]\n";
-  for (const OverlayEntry& e : overlay.entries()) {
-    text += TomlQuote(e.FullKey()) + " = " + TomlValueText(e.value);
-    // The origin as a comment, without a folder (no absolute paths in written files).
-    if (!e.origin.empty())
-      text += "  # " + (e.origin.starts_with("--") ? e.origin : fs::path(e.origin).filename().string());
-    text += "\n";
+  // The origin as a comment, without a folder (no absolute paths in written files).
+  auto origin = [](const OverlayEntry& e) {
+    return e.origin.empty() ? std::string()
+                            : "  # " + (e.origin.starts_with("--") ? e.origin : fs::path(e.origin).filename().string());
+  };
+  bool removals = false;
+  for (const OverlayEntry& e : overlay.entries()) removals = removals || e.unset;
+  if (removals) {
+    text += "\n[unset]                 # removed before the values below are set\n";
+    for (const OverlayEntry& e : overlay.entries())
+      if (e.unset) text += TomlQuote(e.FullKey()) + " = true" + origin(e) + "\n";
   }
+  text += "\n[set]\n";
+  for (const OverlayEntry& e : overlay.entries())
+    if (!e.unset) text += TomlQuote(e.FullKey()) + " = " + TomlValueText(e.value) + origin(e) + "\n";
   return text;
 }
 

@@ -22,8 +22,14 @@
 //   kind = "overlay"
 //   description = "why"
 //   experiment = "../experiments/brushy_creek.toml"    # optional; relative to this file
+//   [unset]                                             # optional: keys removed
+//   "vehicle.axle[1].friction.rate_length" = true
 //   [set]
 //   "vehicle.axle[1].friction.force" = "300 lbf"
+// An unset entry removes a key (or a whole table) of a document if it is there — nothing if it
+// is not — so that a program can change a value's form (leaf friction to Coulomb drops the
+// leaf's rate length) without rewriting the file. Removals are applied before the values are
+// set (an overlay file cannot interleave two tables); an element of an array cannot be removed.
 // File paths set by an overlay file resolve from the overlay file's folder; paths set with
 // `--set` from the current folder; paths set by a program (no base) from the folder of the
 // model file they are applied to, like a value written in that file.
@@ -54,11 +60,13 @@ struct OverlayEntry {
   std::string value;       ///< value text (TOML value or plain string, see above)
   std::string origin;      ///< where the entry comes from: "--set", "overlay.toml:4", a program
   std::filesystem::path base;  ///< folder for relative file paths in the value; empty: the document's
+  bool unset = false;      ///< remove the key instead of setting it (value unused)
 
   /// "vehicle.axle[1].suspension_stiffness" (target and key).
   std::string FullKey() const { return target + "." + key; }
   /// How messages introduce the entry: "--set vehicle.axle[1].k = \"-5 lbf/in\"" or
-  /// "overlay.toml:4: vehicle.axle[1].k = \"-5 lbf/in\"" (the value as TOML).
+  /// "overlay.toml:4: vehicle.axle[1].k = \"-5 lbf/in\"" (the value as TOML); an unset entry
+  /// "overlay.toml:3: unset vehicle.axle[1].friction.rate_length".
   std::string Describe() const;
 };
 
@@ -71,11 +79,13 @@ class ModelOverlay {
   /// `origin` when the target or the key path is malformed.
   ModelOverlay& Set(std::string_view full_key, std::string value, std::string origin,
                     std::filesystem::path base = {});
+  /// Adds an entry removing `full_key` (replacing an entry of the same key, like Set).
+  ModelOverlay& Unset(std::string_view full_key, std::string origin);
   /// Adds every entry of `other` after this overlay's (so `other` wins).
   ModelOverlay& Merge(const ModelOverlay& other);
 
   /// The entries for one document: target "experiment" / "bridge", or for a vehicle file both
-  /// "vehicle" and "vehicle:<stem>", in overlay order.
+  /// "vehicle" and "vehicle:<stem>": the removals first, then the values, each in overlay order.
   std::vector<OverlayEntry> EntriesFor(std::string_view kind, std::string_view file_stem = {}) const;
 
   const std::vector<OverlayEntry>& entries() const { return entries_; }

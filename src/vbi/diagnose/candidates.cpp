@@ -55,7 +55,7 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
       break;
     }
   std::vector<std::string> axle_names, tandem_names;
-  bool leaf_in_model = false;  // a friction table with a rate length: Coulomb cannot be set over it
+  bool leaf_in_model = false;  // a friction table with a rate length: Coulomb removes it
   if (vdoc) {
     for (const char* group : {"axle", "tandem"})
       for (const auto& t : vdoc->Root().Tables(group)) {
@@ -78,10 +78,9 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
       if (!key.empty()) friction_keys.push_back({key, groups[g].second});
     }
   }
-  // Over leaf friction already in the model (a diagnosis of its own updated model) only the
-  // leaf form is tried: an overlay cannot remove the leaf's rate length, and β at its lower
-  // bound is the Coulomb law to within 0.01 in of travel.
-  if (!leaf_in_model)
+  // Over leaf friction already in the model (a diagnosis of its own updated model) the Coulomb
+  // form removes the leaf's rate length (an overlay `unset`, core/overlay.hpp); nothing is
+  // removed where there is none.
   c.push_back({"suspension_friction",
                "Coulomb friction on every suspension spring, slip force = ratio x the spring's static load",
                {{"ratio", "%", 100, 0.0, 0.15, 0.03}},
@@ -90,6 +89,7 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
                  for (const auto& [key, load] : friction_keys) {
                    o.Set(key + ".kind", "coulomb", origin);
                    o.Set(key + ".force", fmt::format("{:.6g} N", x[0] * load), origin);
+                   if (leaf_in_model) o.Unset(key + ".rate_length", origin);
                  }
                  return o;
                }});

@@ -861,7 +861,10 @@ void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
         v = "\"profiles/" + src.filename().string() + "\"";
       }
     }
-    ov.Set(e.FullKey(), v, e.origin);
+    if (e.unset)
+      ov.Unset(e.FullKey(), e.origin);
+    else
+      ov.Set(e.FullKey(), v, e.origin);
   }
   {
     // experiment relative to the output folder's target

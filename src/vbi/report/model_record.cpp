@@ -75,7 +75,10 @@ void WriteModelRecord(const StudyModel& m, OutputDir& out) {
       if (AppliesTo(e, *d))
         for (const FileReference& r : d->doc.file_references())
           if (r.key_path == e.key) x.value = TomlQuote("effective/" + *layout.Find(r.file));
-    relinked.Set(x.FullKey(), x.value, x.origin, x.base);
+    if (x.unset)
+      relinked.Unset(x.FullKey(), x.origin);
+    else
+      relinked.Set(x.FullKey(), x.value, x.origin, x.base);
   }
   {
     std::ofstream os = out.Open("model/overlay.toml");

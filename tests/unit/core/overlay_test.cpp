@@ -1,7 +1,7 @@
 // overlay_test.cpp — overlays (overlay.hpp) and their application by ConfigDocument: key
 // paths, targets, set / replace / create / append, value typing, every error case with its
 // message (the entry's origin and key), errors of the readers about values an overlay set,
-// paths set by an overlay, overlay files (reader errors, writer, round trip).
+// paths set by an overlay, overlay files (reader errors, writer, round trip), removals (unset).
 #include "vbi/core/overlay.hpp"
 
 #include <atomic>
@@ -37,6 +37,11 @@ std::string ErrorOf(F&& f) {
     return e.what();
   }
   return {};
+}
+
+std::string ReadText(const fs::path& file) {
+  std::ifstream in(file);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
 std::string FinishError(const ConfigDocument& doc) {
@@ -349,10 +354,7 @@ TEST(Overlay, FileRoundTripGivesTheSameModel) {
   const fs::path file = dir.path() / "overlays/o.toml";
   fs::create_directories(file.parent_path());
   WriteOverlayFile(o, file);
-  const std::string text = [&] {
-    std::ifstream in(file);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }();
+  const std::string text = ReadText(file);
   EXPECT_TRUE(Contains(text, "experiment = \"../experiments/e.toml\"\n"));
   EXPECT_TRUE(Contains(text, "\"vehicle.axle[1].friction.force\" = \"300 lbf\"  # --set\n"));
   EXPECT_FALSE(Contains(text, dir.path().string()));  // no absolute path
@@ -368,6 +370,73 @@ TEST(Overlay, FileRoundTripGivesTheSameModel) {
   // Applied: the same document.
   EXPECT_EQ(Apply(back).ToToml(), Apply(o).ToToml());
   EXPECT_NE(Apply(back).ToToml(), Apply(ModelOverlay{}).ToToml());
+}
+
+// ----------------------------------------------------------------------------- removals
+
+// A friction law with a leaf's rate length, as a diagnosis of its own updated model sees it.
+constexpr const char* kLeafVehicle = R"(name = "truck"
+[[axle]]
+name = "front"
+[axle.friction]
+kind = "leaf"
+force = "300 lbf"
+rate_length = "0.05 in"
+[damping]
+ratio = "2 %"
+)";
+
+TEST(Overlay, UnsetRemovesAKeyOrATableBeforeValuesAreSet) {
+  ModelOverlay o;
+  o.Set("vehicle.axle[0].friction.kind", "coulomb", "diagnose");  // set first in the overlay ...
+  o.Unset("vehicle.axle[0].friction.rate_length", "diagnose");    // ... the removal still goes first
+  o.Unset("vehicle.axle[0].bump_stop", "diagnose");               // not there: nothing to remove
+  o.Unset("vehicle.axle[5].friction", "diagnose");                // no such axle: nothing either
+  o.Unset("vehicle.damping", "diagnose");                         // a whole table
+  const std::vector<OverlayEntry> es = o.EntriesFor("vehicle", "truck");
+  ASSERT_EQ(es.size(), 5u);
+  EXPECT_TRUE(es[0].unset);
+  EXPECT_FALSE(es.back().unset);
+  EXPECT_EQ(es[0].Describe(), "diagnose: unset vehicle.axle[0].friction.rate_length");
+  const ConfigDocument doc = Apply(o, kLeafVehicle);
+  const ConfigTable f = doc.Root().Tables("axle").at(0).Table("friction");
+  EXPECT_EQ(f.String("kind"), "coulomb");
+  EXPECT_FALSE(f.Has("rate_length"));
+  EXPECT_FALSE(doc.Root().Has("damping"));
+  // The same key set again replaces the removal (one entry per key).
+  o.Set("vehicle.damping.ratio", "5 %", "--set");
+  EXPECT_NEAR(Apply(o, kLeafVehicle).Root().Table("damping").Quantity("ratio", dim::kNone), 0.05, 1e-15);
+}
+
+TEST(Overlay, UnsetOfAnArrayElementIsAnErrorNamingTheEntry) {
+  ModelOverlay o;
+  o.Unset("vehicle.axle[0]", "overlay.toml:3");
+  const std::string e = ErrorOf([&] { Apply(o); });
+  EXPECT_TRUE(Contains(e, "overlay.toml:3: unset vehicle.axle[0]"));
+  EXPECT_TRUE(Contains(e, "cannot be removed"));
+  EXPECT_TRUE(Contains(ErrorOf([&] { o.Unset("wheel.axle[0].x", "--unset"); }), "--unset wheel.axle[0].x"));
+}
+
+TEST(Overlay, FileWithUnsetRoundTrips) {
+  ScratchDir dir;
+  ModelOverlay o;
+  o.Unset("vehicle.axle[0].friction.rate_length", "diagnose");
+  o.Set("vehicle.axle[0].friction.kind", "coulomb", "diagnose");
+  const fs::path file = dir.path() / "o.toml";
+  WriteOverlayFile(o, file);
+  const std::string text = ReadText(file);
+  EXPECT_TRUE(Contains(text, "[unset]"));
+  EXPECT_TRUE(Contains(text, "\"vehicle.axle[0].friction.rate_length\" = true  # diagnose\n"));
+  const ModelOverlay back = ReadOverlayFile(file);
+  ASSERT_EQ(back.entries().size(), 2u);
+  EXPECT_EQ(Apply(back, kLeafVehicle).ToToml(), Apply(o, kLeafVehicle).ToToml());
+  // [unset] alone is a valid overlay; a value other than true is a located error.
+  const fs::path only = dir.Write("u.toml", "schema = 1\nkind = \"overlay\"\n[unset]\n\"vehicle.damping\" = true\n");
+  EXPECT_EQ(ReadOverlayFile(only).entries().size(), 1u);
+  const fs::path bad = dir.Write("b.toml", "schema = 1\nkind = \"overlay\"\n[unset]\n\"vehicle.damping\" = 1\n");
+  const std::string e = ErrorOf([&] { ReadOverlayFile(bad); });
+  EXPECT_TRUE(Contains(e, "b.toml:4"));
+  EXPECT_TRUE(Contains(e, "expected true"));
 }
 
 }  // namespace

@@ -58,14 +58,22 @@ TEST(Diagnose, ShippedDemonstrationNamesSuspensionFriction) {
   EXPECT_EQ(fs::canonical(o.experiment()), fs::canonical(kExperiment));
   const StudyModel m = LoadStudy(o.experiment(), {}, o);
   EXPECT_EQ(m.VehicleOf(m.experiment.runs[0]).links()[0].friction.kind, LinkFriction::Kind::kLeaf);
-  // Diagnosed again from its updated model it finds nothing further (the friction candidates
-  // run over the leaf friction now in the model).
+  // Diagnosed again from its updated model it finds nothing further (both friction forms run
+  // over the leaf friction now in the model).
   {
     DiagnoseOptions again;
     again.only = {"suspension_friction", "speed_tyre_stiffness"};
     const Diagnosis d2 = Diagnose(o.experiment(), o, {{"N_30mph", kRoot / "experiments/data/diagnosis/N_30mph.csv"}}, again);
     EXPECT_EQ(d2.effect, "none") << d2.decision.reason;
     EXPECT_NEAR(d2.baseline_nrmse, d.final_nrmse, 1e-6);
+    // Both friction forms ran: the Coulomb form removes the leaf's rate length (overlay unset).
+    int friction_forms = 0;
+    for (const auto& c : d2.candidates)
+      if (c.effect.name == "suspension_friction") {
+        ++friction_forms;
+        EXPECT_EQ(c.error, "") << c.effect.description;
+      }
+    EXPECT_EQ(friction_forms, 2);
   }
   const std::string json = Slurp(out / "diagnosis.json");
   for (const char* key : {"\"effect\"", "\"evidence\"", "\"parameters\"", "\"uncertainty\"", "\"unit\"",
