@@ -86,6 +86,16 @@ ConfigTable::ConfigTable(std::shared_ptr<detail::ConfigContext> ctx, const toml:
 const std::filesystem::path& ConfigTable::file() const { return ctx_->file; }
 int ConfigTable::line() const { return NodeLine(table_); }
 
+bool ConfigTable::SetByProgram() const {
+  const NodeOrigin* o = ctx_->OriginOf(table_);
+  return o && o->base.empty();
+}
+
+std::string ConfigTable::Origin() const {
+  if (const NodeOrigin* o = ctx_->OriginOf(table_)) return fmt::format("{}{}.{}", Lead(o->origin), o->target, path_);
+  return fmt::format("{}:{}: {}", ctx_->file.string(), line(), path_);
+}
+
 std::string ConfigTable::KeyPath(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
 }

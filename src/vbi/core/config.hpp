@@ -87,6 +87,12 @@ class ConfigTable {
   const std::string& key_path() const { return path_; }
   const std::filesystem::path& file() const;
   int line() const;
+  /// Where this table comes from, for messages: "experiments/x.toml:42: profile[1].feature[0]",
+  /// or for a table an overlay created "<origin>: experiment.profile[1].feature[3]".
+  std::string Origin() const;
+  /// True if a program's overlay entry (one without a base folder, e.g. a diagnosis candidate)
+  /// created this table — not the user's file, `--set` or an overlay file.
+  bool SetByProgram() const;
 
  private:
   friend class ConfigDocument;

@@ -295,6 +295,20 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
     ElementLoads(m, key.first, e.axles, e.tandems);
     vehicles.push_back(e);
   }
+  // Tyre enveloping: the contact length over which the profile is averaged (ch. 9: "about 4 to
+  // 10 inches"; the model's 8 in). It is also the contact length of the scale reading (fully on
+  // the 18-in platform), so 0 — the point contact of the original model, with which ch. 7's
+  // Table 10 was computed ("originally configured to receive profile elevations on a
+  // point-by-point basis", ch. 9) — reads the force over the whole platform.
+  c.push_back({"tyre_enveloping",
+               "tyre envelope length (the profile averaged over the contact length; also the contact "
+               "length of the scale reading)",
+               {{"length", "in", 1 / kIn, 0.0, 16 * kIn, std::clamp(m.experiment.tyre_envelope, 0.0, 16 * kIn)}},
+               [=](const std::vector<double>& x) {
+                 ModelOverlay o;
+                 o.Set("experiment.tyre_envelope", Num(x[0]) + " m", origin);
+                 return o;
+               }});
   // Friction on every element: slip force (Coulomb) or envelope (Fancher's leaf law, approached
   // over the rate length beta) = ratio x the element's static wheel load. Both forms are
   // "suspension_friction" (two forms of one effect are not rivals); the leaf form is the one the

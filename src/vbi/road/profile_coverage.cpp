@@ -120,12 +120,13 @@ std::vector<std::string> CheckFeaturesOnRoad(const std::vector<ProfileSpec>& pro
 }
 
 std::vector<std::string> ImplausibleFeatures(const std::vector<ProfileSpec>& profiles) {
-  constexpr double kLongestBoard = 1.0;   // [m]: a plank is 6 to 12 in; report 108-1F's are 12 in
+  constexpr double kLongestBoard = 1.0;   // [m]: a plank or sheet is 6 to 24 in along travel
   constexpr double kHighestFeature = 0.15;  // [m]: a curb
   std::vector<std::string> out;
   for (const ProfileSpec& spec : profiles)
     for (std::size_t j = 0; j < spec.features.size(); ++j) {
       const ProfileFeature& f = spec.features[j];
+      if (f.by_program) continue;  // a candidate's bounds are deliberate, not a unit typo
       auto where = [&](const char* key, double value) {
         return f.origin.empty()
                    ? fmt::format("profile \"{}\" feature[{}] ({}): {} = {:.3f} m", spec.name, j, f.kind, key, value)
@@ -133,9 +134,10 @@ std::vector<std::string> ImplausibleFeatures(const std::vector<ProfileSpec>& pro
       };
       if (f.kind == "board" && f.length > kLongestBoard)
         out.push_back(where("length", f.length) +
-                      ": a board this long is a raised plateau, not a plank (boards are 6 to 12 in; "
-                      "report 108-1F's are 12 in); if a plateau is meant, two steps (up, then down) "
-                      "say so; else check the unit (\"12 in\", not \"12 ft\")");
+                      ": a board this long is a raised plateau, not a plank (planks and plywood sheets are "
+                      "6 to 24 in along travel; report 108-1F's are 12 to 24 in); if a plateau is "
+                      "meant, two steps (up, then down) say so; else check the unit (\"12 in\", "
+                      "not \"12 ft\")");
       const bool closed = f.kind == "board" || f.kind == "step" || f.kind == "ramp" ||
                           f.kind == "half_sine" || f.kind == "full_sine";
       if (closed && std::abs(f.height) > kHighestFeature)

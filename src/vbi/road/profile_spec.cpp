@@ -127,7 +127,8 @@ void ReadIso8608(const ConfigTable& t, ProfileFeature& f) {
 
 ProfileFeature ReadFeature(const ConfigTable& t) {
   ProfileFeature f;
-  f.origin = fmt::format("{}:{}: {}", t.file().string(), t.line(), t.key_path());
+  f.origin = t.Origin();
+  f.by_program = t.SetByProgram();
   f.kind = RequiredChoice(t, "kind", ProfileFeatureKinds());
   f.path = f.kind == "iso8608" && !t.Has("path") ? "both" : RequiredChoice(t, "path", kPaths);
 

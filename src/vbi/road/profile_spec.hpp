@@ -80,6 +80,7 @@ struct ProfileFeature {
   std::vector<double> z_right;  ///< iso8608: right-track elevations [m] (z holds the left track)
   Iso8608Params iso;            ///< iso8608: what was asked for
   std::string origin;         ///< "file:line: profile[i].feature[j]" (for later errors), or ""
+  bool by_program = false;    ///< set by a program's overlay (a diagnosis candidate), not typed
 };
 
 /// A named profile: what the vehicle rolls over.
