@@ -408,6 +408,23 @@ TEST(Overlay, UnsetRemovesAKeyOrATableBeforeValuesAreSet) {
   EXPECT_NEAR(Apply(o, kLeafVehicle).Root().Table("damping").Quantity("ratio", dim::kNone), 0.05, 1e-15);
 }
 
+// Tables an overlay created say where they come from; a program's (no base folder) is told
+// apart from the user's --set and overlay files.
+TEST(Overlay, TablesCreatedByAnOverlayNameItsOrigin) {
+  ModelOverlay o;
+  o.Set("vehicle.axle[2].name", "tag", "vbi diagnose");                  // a program: no base
+  o.Set("vehicle.axle[3].name", "tag2", "--set", ".");                   // the command line
+  const ConfigDocument doc = Apply(o);
+  const std::vector<ConfigTable> axles = doc.Root().Tables("axle");
+  ASSERT_EQ(axles.size(), 4u);
+  EXPECT_EQ(axles[0].Origin(), "vehicles/truck.toml:2: axle[0]");
+  EXPECT_FALSE(axles[0].SetByProgram());
+  EXPECT_EQ(axles[2].Origin(), "vbi diagnose: vehicle.axle[2]");
+  EXPECT_TRUE(axles[2].SetByProgram());
+  EXPECT_EQ(axles[3].Origin(), "--set vehicle.axle[3]");
+  EXPECT_FALSE(axles[3].SetByProgram());
+}
+
 TEST(Overlay, UnsetOfAnArrayElementIsAnErrorNamingTheEntry) {
   ModelOverlay o;
   o.Unset("vehicle.axle[0]", "overlay.toml:3");

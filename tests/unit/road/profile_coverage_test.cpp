@@ -99,6 +99,14 @@ TEST(ProfileFeaturesOnRoad, ImplausibleSizesAreWarnings) {
   EXPECT_TRUE(Contains(w[1], "profile \"N\" feature[1] (half_sine): height = 0.500 m"));
 }
 
+// A diagnosis candidate's feature (set by a program's overlay) is deliberate: no warning.
+TEST(ProfileFeaturesOnRoad, FeaturesSetByAProgramAreNotWarnedAbout) {
+  ProfileSpec p = Board(30.0, 48 * unit::kInch);  // a 4-ft patch, e.g. scale_frame_patch at its bound
+  EXPECT_EQ(ImplausibleFeatures({p}).size(), 1u);
+  p.features.back().by_program = true;
+  EXPECT_TRUE(ImplausibleFeatures({p}).empty());
+}
+
 // Through LoadStudy: the file, line and key of the board, the stretch of the run.
 TEST(ProfileFeaturesOnRoad, LoadStudyRefusesABoardBeyondTheRoute) {
   const fs::path dir = fs::temp_directory_path() / ("vbi_feature_road_" + std::to_string(getpid()));
