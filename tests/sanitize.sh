@@ -26,4 +26,6 @@ export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:print_stackt
 export UBSAN_OPTIONS=halt_on_error=1:abort_on_error=1:print_stacktrace=1:print_summary=1
 start=$(date +%s)
 ctest --test-dir "$build" --output-on-failure -j"$jobs" "$@"
-echo "sanitize: whole suite clean under ASan + UBSan in $(( $(date +%s) - start )) s (tests only)"
+what="whole suite"
+[ $# -gt 0 ] && what="tests selected by: $*"
+echo "sanitize: $what clean under ASan + UBSan in $(( $(date +%s) - start )) s (tests only)"
