@@ -825,11 +825,18 @@ std::string WriteByScale(const Ih35Diagnosis& d, OutputDir& out) {
         fmt::print(gp, "set title \"{}\"\n",
                    GnuplotText(fmt::format("{} mph, {} cells (R-{})", s, which == "fit" ? "fit" : "held-out",
                                            fmt::join(rough, ", R-"))));
-        const std::string sel = fmt::format("(strcol(1) eq '{}' && $2 == {} ? $4 : NaN)", which, s);
-        fmt::print(gp, "plot 'by_scale.csv' skip 1 using {}:6 with linespoints pt 7 lw 2 lc rgb '#b03a2e' title 'measured', "
-                       "'' skip 1 using {}:7 with linespoints pt 6 lw 1 dt 2 lc rgb '#7f7f7f' title 'nominal', "
-                       "'' skip 1 using {}:8 with linespoints pt 5 lw 2 lc rgb '#1f5fa8' title 'fitted'\n",
-                   sel, sel, sel);
+        // The left and the right path as separate lines (7L and 1R are not neighbours).
+        std::string plot;
+        const std::array<std::array<const char*, 4>, 3> series{{{"6", "pt 7 lw 2", "#b03a2e", "measured"},
+                                                                {"7", "pt 6 lw 1 dt 2", "#7f7f7f", "nominal"},
+                                                                {"8", "pt 5 lw 2", "#1f5fa8", "fitted"}}};
+        for (const auto& [col, style, colour, title] : series)
+          for (const char path : {'L', 'R'})
+            plot += fmt::format("{}'by_scale.csv' skip 1 using (strcol(1) eq '{}' && $2 == {} && strcol(3)[2:2] eq '{}' "
+                                "? $4 : NaN):{} with linespoints {} lc rgb '{}' {}",
+                                plot.empty() ? "plot " : ", ", which, s, path, col, style, colour,
+                                path == 'L' ? fmt::format("title '{}'", title) : std::string("notitle"));
+        fmt::print(gp, "{}\n", plot);
       }
     fmt::print(gp, "unset multiplot\n");
   }
