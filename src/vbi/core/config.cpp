@@ -62,17 +62,12 @@ std::string Show(const toml::node* n) {
   return os.str();
 }
 
-// How a message introduces a value an overlay set: "--set " or "overlay.toml:4: ".
-std::string Lead(const std::string& origin) {
-  return origin.starts_with("--") || origin.empty() ? origin + " " : origin + ": ";
-}
-
 // The message about a key whose node (or, for a missing key, whose table) an overlay set.
 std::string OverlayMessage(const NodeOrigin& o, const std::string& key_path, const toml::node* n,
                            const std::string& rule, const std::filesystem::path& file) {
-  return n ? fmt::format("{}{}.{} = {}: {} (applied to {})", Lead(o.origin), o.target, key_path,
+  return n ? fmt::format("{}{}.{} = {}: {} (applied to {})", OverlayLead(o.origin), o.target, key_path,
                          Show(n), rule, file.lexically_normal().string())
-           : fmt::format("{}{}.{}: {} (applied to {})", Lead(o.origin), o.target, key_path, rule,
+           : fmt::format("{}{}.{}: {} (applied to {})", OverlayLead(o.origin), o.target, key_path, rule,
                          file.lexically_normal().string());
 }
 }  // namespace
@@ -92,7 +87,7 @@ bool ConfigTable::SetByProgram() const {
 }
 
 std::string ConfigTable::Origin() const {
-  if (const NodeOrigin* o = ctx_->OriginOf(table_)) return fmt::format("{}{}.{}", Lead(o->origin), o->target, path_);
+  if (const NodeOrigin* o = ctx_->OriginOf(table_)) return fmt::format("{}{}.{}", OverlayLead(o->origin), o->target, path_);
   return fmt::format("{}:{}: {}", ctx_->file.string(), line(), path_);
 }
 

@@ -94,13 +94,32 @@ std::vector<KeyStep> ParseKeyPath(std::string_view text, std::string_view origin
   return steps;
 }
 
-std::string OverlayEntry::Describe() const {
-  const std::string lead = origin.starts_with("--") || origin.empty() ? origin + " " : origin + ": ";
-  if (unset) return origin == "--unset" ? "--unset " + FullKey() : fmt::format("{}unset {}", lead, FullKey());
-  return fmt::format("{}{} = {}", lead, FullKey(), TomlValueText(value));
+std::string OverlayLead(std::string_view origin) {
+  return origin.starts_with("--") || origin.empty() ? std::string(origin) + " " : std::string(origin) + ": ";
 }
 
 namespace {
+// "unset " before a removal's key, unless the origin says it already ("--unset").
+std::string UnsetWord(std::string_view origin) { return origin == "--unset" ? "" : "unset "; }
+}  // namespace
+
+std::string OverlayEntry::Describe() const {
+  if (unset) return OverlayLead(origin) + UnsetWord(origin) + FullKey();
+  return fmt::format("{}{} = {}", OverlayLead(origin), FullKey(), TomlValueText(value));
+}
+
+namespace {
+// An entry for `full_key` (its target and key split off); throws InputError naming `origin`.
+OverlayEntry NewEntry(std::string_view full_key, std::string origin, bool unset) {
+  OverlayEntry e;
+  const std::string problem = TargetKeyProblem(full_key, e.target, e.key);
+  if (!problem.empty())
+    throw InputError(fmt::format("{}{}{}: {}", OverlayLead(origin), unset ? UnsetWord(origin) : "", full_key, problem));
+  e.origin = std::move(origin);
+  e.unset = unset;
+  return e;
+}
+
 void Place(std::vector<OverlayEntry>& entries, OverlayEntry e) {
   for (OverlayEntry& o : entries)
     if (o.target == e.target && o.key == e.key) {
@@ -112,29 +131,14 @@ void Place(std::vector<OverlayEntry>& entries, OverlayEntry e) {
 }  // namespace
 
 ModelOverlay& ModelOverlay::Unset(std::string_view full_key, std::string origin) {
-  OverlayEntry e;
-  const std::string problem = TargetKeyProblem(full_key, e.target, e.key);
-  if (!problem.empty()) {
-    const std::string lead = origin.starts_with("--") || origin.empty() ? origin + " " : origin + ": ";
-    throw InputError(origin == "--unset" ? fmt::format("--unset {}: {}", full_key, problem)
-                                         : fmt::format("{}unset {}: {}", lead, full_key, problem));
-  }
-  e.origin = std::move(origin);
-  e.unset = true;
-  Place(entries_, std::move(e));
+  Place(entries_, NewEntry(full_key, std::move(origin), true));
   return *this;
 }
 
 ModelOverlay& ModelOverlay::Set(std::string_view full_key, std::string value, std::string origin,
                                 std::filesystem::path base) {
-  OverlayEntry e;
-  const std::string problem = TargetKeyProblem(full_key, e.target, e.key);
-  if (!problem.empty()) {
-    const std::string lead = origin.starts_with("--") || origin.empty() ? origin + " " : origin + ": ";
-    throw InputError(fmt::format("{}{}: {}", lead, full_key, problem));
-  }
+  OverlayEntry e = NewEntry(full_key, std::move(origin), false);
   e.value = std::move(value);
-  e.origin = std::move(origin);
   e.base = std::move(base);
   Place(entries_, std::move(e));
   return *this;

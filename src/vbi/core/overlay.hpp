@@ -103,6 +103,10 @@ class ModelOverlay {
   std::string description_;
 };
 
+/// How a message introduces something an overlay entry of `origin` did: "--set " for a
+/// command-line origin (or none), "overlay.toml:4: " otherwise.
+std::string OverlayLead(std::string_view origin);
+
 /// Parses "KEY=VALUE" of `--set` (spaces around both trimmed) into `overlay`, origin "--set",
 /// relative file paths from the current folder. Throws InputError without "=".
 void SetFromCommandLine(ModelOverlay& overlay, std::string_view assignment);

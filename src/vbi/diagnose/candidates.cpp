@@ -39,6 +39,28 @@ std::vector<double> StaticSpringLoads(const VehicleModel& v) {
   return out;
 }
 
+std::vector<CandidateParameter> LeafFrictionParameters() {
+  constexpr double in = 0.0254;
+  return {{"ratio", "%", 100, 0.0, 0.15, 0.03}, {"rate_length", "in", 1 / in, 0.01 * in, 1.0 * in, 0.1 * in}};
+}
+
+std::vector<std::vector<double>> LeafFrictionStarts() {
+  constexpr double in = 0.0254;
+  return {{0.03, 0.05 * in}, {0.08, 0.05 * in}, {0.08, 0.3 * in}};
+}
+
+CandidateEffect TyreEnvelopingCandidate(double own_envelope, const std::string& origin,
+                                        std::string description) {
+  constexpr double in = 0.0254;
+  return {"tyre_enveloping", std::move(description),
+          {{"length", "in", 1 / in, 0.0, 16 * in, std::clamp(own_envelope, 0.0, 16 * in)}},
+          [=](const std::vector<double>& x) {
+            ModelOverlay o;
+            o.Set("experiment.tyre_envelope", fmt::format("{:.8g} m", x[0]), origin);
+            return o;
+          }};
+}
+
 std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
                                                 const std::vector<int>& run_indices,
                                                 const CandidateHints& hints) {
@@ -99,7 +121,7 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
   c.push_back({"suspension_friction",
                "leaf-spring friction (Fancher) on every suspension spring: envelope ±ratio x the "
                "spring's static load, approached over the rate length",
-               {{"ratio", "%", 100, 0.0, 0.15, 0.03}, {"rate_length", "in", 1 / 0.0254, 0.01 * 0.0254, 1.0 * 0.0254, 0.1 * 0.0254}},
+               LeafFrictionParameters(),
                [=](const std::vector<double>& x) {
                  ModelOverlay o;
                  for (const auto& [key, load] : friction_keys) {
@@ -109,7 +131,7 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
                  }
                  return o;
                },
-               {{0.03, 0.05 * 0.0254}, {0.08, 0.05 * 0.0254}, {0.08, 0.3 * 0.0254}}});
+               LeafFrictionStarts()});
   if (m.bridge) {
     c.push_back({"bridge_damping", "bridge damping ratio of critical (bridge.damping.ratio)",
                  {{"ratio", "%", 100, 0.002, 0.10, 0.02}},
@@ -158,19 +180,8 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
                  }});
   }
 
-  // tyre_enveloping: the envelope length of the experiment (0–16 in).
-  {
-    const double in = 0.0254;
-    const double own = m.experiment.tyre_envelope;
-    CandidateEffect e{"tyre_enveloping", "tyre envelope length (the profile averaged over the contact length)",
-                      {{"length", "in", 1 / in, 0.0, 16 * in, std::clamp(own, 0.0, 16 * in)}},
-                      [=](const std::vector<double>& x) {
-                        ModelOverlay o;
-                        o.Set("experiment.tyre_envelope", fmt::format("{:.8g} m", x[0]), origin);
-                        return o;
-                      }};
-    c.push_back(e);
-  }
+  c.push_back(TyreEnvelopingCandidate(m.experiment.tyre_envelope, origin,
+                                      "tyre envelope length (the profile averaged over the contact length)"));
 
   const std::size_t n_tandems = tandem_names.size();
   const std::size_t n_axles = axle_names.size();

@@ -88,6 +88,16 @@ std::vector<double> StaticSpringLoads(const VehicleModel& v);
 /// The same with each group's name: the axle of an [[axle]] ("1"), a tandem's name ("23").
 std::vector<std::pair<std::string, double>> StaticSpringLoadsByAxle(const VehicleModel& v);
 
+/// The parameters of the leaf form of suspension_friction — the ratio of the envelope to the
+/// static load (0-15 %) and Fancher's rate length beta (0.01-1 in) — and its extra start points.
+std::vector<CandidateParameter> LeafFrictionParameters();
+std::vector<std::vector<double>> LeafFrictionStarts();
+
+/// tyre_enveloping: the experiment's envelope length, 0-16 in, starting at the model's own
+/// (experiment.tyre_envelope, set with `origin`).
+CandidateEffect TyreEnvelopingCandidate(double own_envelope, const std::string& origin,
+                                        std::string description);
+
 /// The candidates for diagnosing runs `run_indices` (indices into m.experiment.runs, each from a
 /// [[run]] table) of the loaded model, `none` first.
 std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,

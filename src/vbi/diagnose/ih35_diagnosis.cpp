@@ -300,15 +300,9 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
   // the 18-in platform), so 0 — the point contact of the original model, with which ch. 7's
   // Table 10 was computed ("originally configured to receive profile elevations on a
   // point-by-point basis", ch. 9) — reads the force over the whole platform.
-  c.push_back({"tyre_enveloping",
-               "tyre envelope length (the profile averaged over the contact length; also the contact "
-               "length of the scale reading)",
-               {{"length", "in", 1 / kIn, 0.0, 16 * kIn, std::clamp(m.experiment.tyre_envelope, 0.0, 16 * kIn)}},
-               [=](const std::vector<double>& x) {
-                 ModelOverlay o;
-                 o.Set("experiment.tyre_envelope", Num(x[0]) + " m", origin);
-                 return o;
-               }});
+  c.push_back(TyreEnvelopingCandidate(m.experiment.tyre_envelope, origin,
+                                      "tyre envelope length (the profile averaged over the contact length; "
+                                      "also the contact length of the scale reading)"));
   // Friction on every element: slip force (Coulomb) or envelope (Fancher's leaf law, approached
   // over the rate length beta) = ratio x the element's static wheel load. Both forms are
   // "suspension_friction" (two forms of one effect are not rivals); the leaf form is the one the
@@ -332,13 +326,12 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
                "slip force = ratio x the element's static wheel load",
                {{"ratio", "%", 100, 0.0, 0.15, 0.03}},
                [=](const std::vector<double>& x) { return friction(x[0], 0.0); }});
+  std::vector<CandidateParameter> leaf = LeafFrictionParameters();
+  leaf[0].start = 0.05;  // the IH-35 trucks' leaf springs: a middle start
   c.push_back({"suspension_friction",
                "leaf-spring friction (Fancher) on every axle and tandem of every vehicle: envelope "
                "+-ratio x the element's static wheel load, approached over the rate length",
-               {{"ratio", "%", 100, 0.0, 0.15, 0.05},
-                {"rate_length", "in", 1 / kIn, 0.01 * kIn, 1.0 * kIn, 0.1 * kIn}},
-               [=](const std::vector<double>& x) { return friction(x[0], x[1]); },
-               {{0.03, 0.05 * kIn}, {0.08, 0.05 * kIn}, {0.08, 0.3 * kIn}}});
+               leaf, [=](const std::vector<double>& x) { return friction(x[0], x[1]); }, LeafFrictionStarts()});
   c.push_back({"wheel_nonuniformity",
                "once-per-revolution radial force of every wheel, amplitude = ratio x static wheel load "
                "(rolling radius 20 in, phase 0 at the start)",
