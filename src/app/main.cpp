@@ -124,7 +124,7 @@ int CmdRun(const fs::path& file, const ModelOverlay& overlay, std::string out_di
     if (!quiet)
       fmt::print(std::cerr, "  [{:>3}/{}] {:<28} peak force/static {:.3f}  peak deflection {:.4f} {}  ({:.2f} s)\n",
                  done, total, r.spec.name, r.metrics.peak_wheel_force_ratio,
-                 u.FromUs(OutQty::kDisplacement, r.metrics.peak_deflection_in), u.Symbol(OutQty::kDisplacement),
+                 u.FromSi(OutQty::kDisplacement, r.metrics.peak_deflection), u.Symbol(OutQty::kDisplacement),
                  r.wall_seconds);
   };
   // Each run's time series is written as it ends and its history dropped unless the report

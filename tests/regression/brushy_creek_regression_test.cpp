@@ -149,8 +149,8 @@ TEST(BrushyCreekRegression, SeedFindingsInsideTheirAcceptanceBands) {
 
   // Peak girder deflection "on the order of 0.1 in" (N, 30 mph).
   const RunMetrics& n30 = *by_name.at("N_30mph_coupled");
-  EXPECT_GE(n30.peak_deflection_in, 0.07);
-  EXPECT_LE(n30.peak_deflection_in, 0.14);
+  EXPECT_GE(n30.peak_deflection, 0.07 * unit::kInch);
+  EXPECT_LE(n30.peak_deflection, 0.14 * unit::kInch);
 
   // Peak tyre force / static: K 60 mph "in excess of 170 %", L 30 mph "more than 180 %",
   // N 30 mph "more than 2.5 x".

@@ -88,15 +88,15 @@ CrawlResult Crawl(double alpha) {
   const TimeHistory h = RunNewmark(c, o);
   const double P = veh.StaticTyreLoads()(0);
   const std::vector<benchmarks::StaticSpan> spans{{kSpan1, kEI}, {kSpan2, kEI}};
-  const int tc = h.Column("t_s"), pc = h.Column("W1_force_lbf");
+  const int tc = h.layout.time, pc = h.layout.tyre_force.at(0);
   double e = 0, ef = 0, e2 = 0, peak = 0, tyre = 0;
   for (int r = 0; r < h.nrows(); ++r) {
     const double t = h.at(r, tc), x = kCrawlSpeed * t;
     // Skip the first 2 s on the deck (entry transient, 5 % damped at 4+ Hz: gone in < 1 s).
     if (t < 2.0) continue;
-    tyre = std::max(tyre, std::abs(h.at(r, pc) * unit::kPoundForce - P) / P);
+    tyre = std::max(tyre, std::abs(h.at(r, pc) - P) / P);
     for (std::size_t g = 0; g < c.gauge_names.size(); ++g) {
-      const double w = h.at(r, h.Column(c.gauge_names[g] + "_defl_in")) * unit::kInch;
+      const double w = h.at(r, h.layout.gauge_deflection.at(g));
       const double full = benchmarks::ContinuousBeamDeflection(spans, P, x, c.gauge_stations[g]);
       e = std::max(e, std::abs(w - alpha * full));
       ef = std::max(ef, std::abs(w - full));

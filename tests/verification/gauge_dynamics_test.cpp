@@ -120,7 +120,12 @@ struct Synthetic {
     CrossingRecorder rec(c);
     const Eigen::VectorXd P = Eigen::VectorXd::Zero(1), u = Eigen::VectorXd::Zero(vehicle.ndof());
     for (double ti : t) rec.Record(ti, P, u, shape * (w_in(ti) * unit::kInch / shape_defl));
-    return rec.Take();
+    TimeHistory h = rec.Take();
+    // The test's signals are in inches: its deflection and reading channels too.
+    for (int r = 0; r < h.nrows(); ++r)
+      for (int k = 0; k < h.ncols(); ++k)
+        if (h.channels[static_cast<std::size_t>(k)].quantity == OutQty::kDisplacement) h.at(r, k) /= unit::kInch;
+    return h;
   }
 };
 
@@ -184,16 +189,16 @@ TEST(gauge_dynamics, IdealGaugesAddNoColumnAndInstrumentsComeLast) {
   Synthetic ideal(std::nullopt);
   ideal.c.gauge_instruments.clear();
   const TimeHistory a = ideal.Run({0.0, 1e-3}, [](double t) { return t; });
-  EXPECT_EQ(a.Column("G_reading_in"), -1);
-  EXPECT_EQ(CrossingRecorder(ideal.c).reading_col(), -1);
+  EXPECT_EQ(a.Find("G_reading"), -1);
+  EXPECT_EQ(CrossingRecorder(ideal.c).layout().gauge_reading, std::vector<int>{-1});
 
   Synthetic with(Lag(0.97, 5e-3));
   const TimeHistory b = with.Run({0.0, 1e-3}, [](double t) { return t; });
   ASSERT_EQ(b.ncols(), a.ncols() + 1);
-  for (int k = 0; k < a.ncols(); ++k) EXPECT_EQ(a.columns[k], b.columns[k]);
-  EXPECT_EQ(b.columns.back(), "G_reading_in");
-  EXPECT_EQ(CrossingRecorder(with.c).reading_col(), a.ncols());
-  EXPECT_EQ(CrossingRecorder(with.c).gauge_col(), CrossingRecorder(ideal.c).gauge_col());
+  for (int k = 0; k < a.ncols(); ++k) EXPECT_EQ(a.channels[k], b.channels[k]);
+  EXPECT_EQ(b.channels.back(), (Channel{"G_reading", OutQty::kDisplacement}));
+  EXPECT_EQ(CrossingRecorder(with.c).layout().gauge_reading, std::vector<int>{a.ncols()});
+  EXPECT_EQ(CrossingRecorder(with.c).layout().gauge_deflection, CrossingRecorder(ideal.c).layout().gauge_deflection);
 }
 
 TEST(gauge_dynamics, StartsAtRestAtTheStaticReading) {
@@ -201,7 +206,7 @@ TEST(gauge_dynamics, StartsAtRestAtTheStaticReading) {
   for (const auto& s : {Lag(0.97, 5e-3), SecondOrder(0.9, 40, 0.6), SecondOrder(1.1, 40, 0.1, 2e-3)}) {
     Synthetic syn(s);
     const TimeHistory h = syn.Run(Uniform(1e-3, 200), [](double) { return 0.25; });
-    const int yc = h.Column("G_reading_in");
+    const int yc = h.Find("G_reading");
     for (int r = 0; r < h.nrows(); ++r) EXPECT_NEAR(h.at(r, yc), s.gain * 0.25, 1e-14);
   }
 }
@@ -212,7 +217,7 @@ TEST(gauge_dynamics, FirstOrderStep) {
   // w = 0 at t = 0, 1 in from t = ε on: rows at 0, ε, ε + k·0.1 ms.
   const TimeHistory h = syn.Run(Uniform(1e-4, 1000, kRampWidth),
                                 [](double t) { return t > 0 ? 1.0 : 0.0; });
-  const int yc = h.Column("G_reading_in");
+  const int yc = h.Find("G_reading");
   EXPECT_EQ(h.at(0, yc), 0.0);
   double err = 0;
   for (int r = 1; r < h.nrows(); ++r) {
@@ -230,7 +235,7 @@ TEST(gauge_dynamics, SecondOrderStepUnderdamped) {
     Synthetic syn(SecondOrder(G, fn, zeta));
     const TimeHistory h = syn.Run(Uniform(1e-4, 2000, kRampWidth),
                                   [](double t) { return t > 0 ? 1.0 : 0.0; });
-    const int yc = h.Column("G_reading_in");
+    const int yc = h.Find("G_reading");
     double err = 0, peak = 0;
     for (int r = 1; r < h.nrows(); ++r) {
       const double t = h.at(r, 0) - kRampWidth;
@@ -260,7 +265,7 @@ void CheckSine(const GaugeInstrumentSpec& s, double f, double settle) {
   Synthetic syn(s);
   const TimeHistory hist =
       syn.Run(Uniform(h, from + 10 * per_period), [&](double t) { return std::sin(Omega * t); });
-  const auto [amp, phase] = Fundamental(hist, hist.Column("G_reading_in"), from, Omega);
+  const auto [amp, phase] = Fundamental(hist, hist.Find("G_reading"), from, Omega);
   const std::complex<double> Hw = H(s, Omega);
   const double x = Omega * h / 2, hold = std::pow(std::sin(x) / x, 2);  // the hold's factor
   const double amp_err = std::abs(amp / std::abs(Hw) - 1);
@@ -303,7 +308,7 @@ TEST(gauge_dynamics, LagInSeriesAgainstRk4OnIrregularRows) {
   std::vector<double> wv;
   for (double tt : t) wv.push_back(w(tt));
   const std::vector<double> ref = Rk4Reading(s, t, wv, 200);
-  const int yc = h.Column("G_reading_in");
+  const int yc = h.Find("G_reading");
   double err = 0, peak = 0;
   for (int r = 0; r < h.nrows(); ++r) {
     err = std::max(err, std::abs(h.at(r, yc) - ref[static_cast<std::size_t>(r)]));
@@ -340,12 +345,12 @@ void CheckRun(bool cvode) {
   }
   ASSERT_EQ(h.ncols(), h0.ncols() + 1);
   ASSERT_EQ(h.nrows(), h0.nrows());
-  EXPECT_EQ(h.Column("q_reading_in"), -1);
-  const int yc = h.Column("mid_reading_in"), wc = h.Column("mid_defl_in");
+  EXPECT_EQ(h.Find("q_reading"), -1);
+  const int yc = h.Find("mid_reading"), wc = h.Find("mid_defl");
   ASSERT_EQ(yc, h.ncols() - 1);
   // Every other column bit for bit (the instrument only observes).
   for (int r = 0; r < h.nrows(); ++r)
-    for (int k = 0; k < h0.ncols(); ++k) ASSERT_EQ(h.at(r, k), h0.at(r, k)) << h.columns[k];
+    for (int k = 0; k < h0.ncols(); ++k) ASSERT_EQ(h.at(r, k), h0.at(r, k)) << h.channels[k].stem;
   std::vector<double> t, w;
   for (int r = 0; r < h.nrows(); ++r) {
     t.push_back(h.at(r, 0));
@@ -360,8 +365,8 @@ void CheckRun(bool cvode) {
     peak = std::max(peak, std::abs(w[static_cast<std::size_t>(r)]));
     lagged = std::max(lagged, std::abs(y - s.gain * w[static_cast<std::size_t>(r)]));
   }
-  std::printf("%s crossing: reading vs offline RK4 max error %.3g in; peak deflection %.4g in; "
-              "max |reading - G w| %.3g in\n", cvode ? "CVODE" : "Newmark", err, peak, lagged);
+  std::printf("%s crossing: reading vs offline RK4 max error %.3g m; peak deflection %.4g m; "
+              "max |reading - G w| %.3g m\n", cvode ? "CVODE" : "Newmark", err, peak, lagged);
   // CSV-free in-memory values: only round-off and RK4 (δ = 5 µs, ω ≤ 2π·30/s: ~1e-12 relative).
   EXPECT_LT(err, 1e-9 * peak);
   EXPECT_GT(lagged, 1e-3 * peak);  // the instrument does change the reading

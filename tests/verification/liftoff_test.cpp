@@ -187,12 +187,12 @@ TEST(liftoff, TruckOverATallBoardAgreesWithCvode) {
   // its error control (max(0, ·) is a kink in the right-hand side), Newmark's by the active
   // set at step times. Measured: every boundary within 1 output step (0.25 ms); bound 2.
   constexpr double kFlightBoundaryTol = 2 * kDt + 1e-9;  // [s]
-  const Eigen::VectorXd Ps = veh.StaticTyreLoads() / unit::kPoundForce;
+  const Eigen::VectorXd Ps = veh.StaticTyreLoads();
   int total_flights = 0;
   long zero_rows = 0;
   for (int i = 0; i < veh.ntyres(); ++i) {
     const std::string& name = veh.tyres()[static_cast<std::size_t>(i)].name;
-    const int col = hn.Column("W" + name + "_force_lbf");
+    const int col = hn.layout.tyre_force.at(static_cast<std::size_t>(i));
     double min_P = 1e300;
     for (int r = 0; r < hn.nrows(); ++r) {
       min_P = std::min(min_P, hn.at(r, col));

@@ -53,13 +53,13 @@ struct Peaks {
 Peaks PeaksOf(const TimeHistory& h) {
   Peaks p;
   for (int c = 0; c < h.ncols(); ++c) {
-    const std::string& n = h.columns[static_cast<std::size_t>(c)];
+    const std::string& n = h.channels[static_cast<std::size_t>(c)].stem;
     double* target = nullptr;
-    if (n.rfind("W", 0) == 0 && n.find("_force_lbf") != std::string::npos) target = &p.tyre;
-    else if (n.find("_defl_in") != std::string::npos) target = &p.gauge;
-    else if (n.find("_suspension_in") != std::string::npos) target = &p.frame;
-    else if (n.find("_friction_lbf") != std::string::npos) target = &p.friction;
-    else if (n.find("_bumpstop_lbf") != std::string::npos) target = &p.stop;
+    if (n.starts_with("W") && n.ends_with("_force")) target = &p.tyre;
+    else if (n.ends_with("_defl")) target = &p.gauge;
+    else if (n.ends_with("_suspension")) target = &p.frame;
+    else if (n.ends_with("_friction")) target = &p.friction;
+    else if (n.ends_with("_bumpstop")) target = &p.stop;
     if (!target) continue;
     for (int r = 0; r < h.nrows(); ++r) *target = std::max(*target, std::abs(h.at(r, c)));
   }

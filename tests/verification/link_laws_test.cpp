@@ -241,15 +241,15 @@ TEST(CoulombFriction, HarmonicMotionDissipatesFourFAPerCycle) {
   NewmarkOptions o;
   o.dt = kDt;
   const TimeHistory th = RunNewmark(c, o);
-  const int cf = th.Column("S1_friction_lbf"), ce = th.Column("S1_suspension_in");
+  const int cf = th.Find("S1_friction"), ce = th.Find("S1_suspension");  // SI: N, m
   ASSERT_GE(cf, 0);
   ASSERT_GE(ce, 0);
   const double T = lambda / kSpeed, t_end = th.at(th.nrows() - 1, 0), t_start = t_end - T;
   double work = 0, travel = 0, emax = -1e9, emin = 1e9;
   for (int r = 1; r < th.nrows(); ++r) {
     if (th.at(r - 1, 0) < t_start) continue;
-    const double e0 = th.at(r - 1, ce) * 0.0254, e1 = th.at(r, ce) * 0.0254;
-    const double F0 = th.at(r - 1, cf) * 4.4482216152605, F1 = th.at(r, cf) * 4.4482216152605;
+    const double e0 = th.at(r - 1, ce), e1 = th.at(r, ce);
+    const double F0 = th.at(r - 1, cf), F1 = th.at(r, cf);
     work += 0.5 * (F0 + F1) * (e1 - e0);
     travel += std::abs(e1 - e0);
     emax = std::max(emax, e1);
@@ -340,13 +340,13 @@ TEST(LeafSpring, EnergyPerCycleMatchesTheLoopArea) {
   NewmarkOptions o;
   o.dt = kDt;
   const TimeHistory th = RunNewmark(c, o);
-  const int cf = th.Column("S1_friction_lbf"), ce = th.Column("S1_suspension_in");
+  const int cf = th.Find("S1_friction"), ce = th.Find("S1_suspension");  // SI: N, m
   const double T = lambda / kSpeed, t_end = th.at(th.nrows() - 1, 0);
   double work = 0, emax = -1e9, emin = 1e9;
   for (int r = 1; r < th.nrows(); ++r) {
     if (th.at(r - 1, 0) < t_end - T) continue;
-    const double e0 = th.at(r - 1, ce) * 0.0254, e1 = th.at(r, ce) * 0.0254;
-    work += 0.5 * (th.at(r - 1, cf) + th.at(r, cf)) * 4.4482216152605 * (e1 - e0);
+    const double e0 = th.at(r - 1, ce), e1 = th.at(r, ce);
+    work += 0.5 * (th.at(r - 1, cf) + th.at(r, cf)) * (e1 - e0);
     emax = std::max(emax, e1);
     emin = std::min(emin, e1);
   }
@@ -398,7 +398,7 @@ TEST(BumpStop, TurningPointsAndStopForceMatchThePiecewiseLinearSolution) {
   Trace tr;
   o.on_step = Recorder(tr);
   const TimeHistory th = RunNewmark(c, o);
-  const int cb = th.Column("S1_bumpstop_lbf");
+  const int cb = th.Find("S1_bumpstop");
   ASSERT_GE(cb, 0);
   const std::size_t n1 = IndexAt(tr, AfterRamp(h));
   const double e1 = tr.e[n1], v1 = tr.edot[n1];
@@ -413,9 +413,9 @@ TEST(BumpStop, TurningPointsAndStopForceMatchThePiecewiseLinearSolution) {
   double hi = -1e9, lo = 1e9, Fmax = 0;
   for (int r = 0; r < th.nrows(); ++r) {
     if (th.at(r, 0) < tr.t[n1]) continue;
-    hi = std::max(hi, th.at(r, th.Column("S1_suspension_in")) * 0.0254);
-    lo = std::min(lo, th.at(r, th.Column("S1_suspension_in")) * 0.0254);
-    Fmax = std::max(Fmax, -th.at(r, cb) * 4.4482216152605);
+    hi = std::max(hi, th.at(r, th.Find("S1_suspension")));
+    lo = std::min(lo, th.at(r, th.Find("S1_suspension")));
+    Fmax = std::max(Fmax, -th.at(r, cb));
   }
   std::printf("bump stop: rebound peak %.6f vs %.6f m, jounce peak %.6f vs %.6f m, stop force %.1f vs %.1f N\n",
               hi, e_max, lo, e_min, Fmax, kb * (-e_min - cj));

@@ -91,13 +91,13 @@ Comparison RunMovingForce(const Structure& bridge, double speed, double dt, int 
   const benchmarks::MovingForceBeam beam{kL, kEI, kMass, 0.0};
   const double P = veh.StaticTyreLoads()(0);
   EXPECT_NEAR(P, kM0 * unit::kGravity, 1e-9 * P);
-  const int tc = h.Column("t_s"), gc = h.Column("mid_defl_in");
+  const int tc = h.layout.time, gc = h.Find("mid_defl");
   Comparison out;
   for (int r = 0; r < h.nrows(); ++r) {
     const double t = h.at(r, tc);
     const double ref = benchmarks::MovingForceDeflection(beam, P, speed, kL / 2, t, terms);
     double& e = t <= kL / speed ? out.max_error_on : out.max_error_after;
-    e = std::max(e, std::abs(h.at(r, gc) * unit::kInch - ref));
+    e = std::max(e, std::abs(h.at(r, gc) - ref));
     out.peak_ref = std::max(out.peak_ref, std::abs(ref));
   }
   return out;
@@ -223,13 +223,13 @@ DampedComparison RunDampedMovingForce(const Structure& bridge, double dt,
   std::vector<double> half = zetas;
   for (double& z : half) z *= 0.5;
   const double P = veh.StaticTyreLoads()(0);
-  const int tc = h.Column("t_s");
+  const int tc = h.layout.time;
   double e = 0, em = 0, peak = 0;
   for (std::size_t g = 0; g < c.gauge_names.size(); ++g) {
-    const int gc = h.Column(c.gauge_names[g] + "_defl_in");
+    const int gc = h.layout.gauge_deflection.at(g);
     const double x = c.gauge_stations[g];
     for (int r = 0; r < h.nrows(); ++r) {
-      const double t = h.at(r, tc), w = h.at(r, gc) * unit::kInch;
+      const double t = h.at(r, tc), w = h.at(r, gc);
       const double ref = benchmarks::MovingForceDeflection(beam, P, speed, x, t, zetas);
       const double mut = benchmarks::MovingForceDeflection(beam, P, speed, x, t, half);
       e = std::max(e, std::abs(w - ref));

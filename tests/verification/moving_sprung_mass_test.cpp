@@ -139,14 +139,14 @@ class moving_sprung_mass : public ::testing::Test {
     const double weight = Params().weight();
     EXPECT_EQ(static_cast<std::size_t>(h.nrows()), ref.t.size());
     const int n = std::min(h.nrows(), static_cast<int>(ref.t.size()));
-    const int tc = h.Column("t_s"), wc = h.Column("mid_defl_in"), pc = h.Column("W1_force_lbf");
+    const int tc = h.layout.time, wc = h.Find("mid_defl"), pc = h.Find("W1_force");  // SI
     double ew = 0, pw = 0, eP = 0, pP = 0, eu = 0, pu = 0;
     for (int i = 0; i < n; ++i) {
       const std::size_t k = static_cast<std::size_t>(i);
       EXPECT_NEAR(h.at(i, tc), ref.t[k], 1e-12) << "output times must coincide";
-      ew = std::max(ew, std::abs(h.at(i, wc) * unit::kInch - ref.midspan_deflection[k]));
+      ew = std::max(ew, std::abs(h.at(i, wc) - ref.midspan_deflection[k]));
       pw = std::max(pw, std::abs(ref.midspan_deflection[k]));
-      eP = std::max(eP, std::abs(h.at(i, pc) * unit::kPoundForce - ref.contact_force[k]));
+      eP = std::max(eP, std::abs(h.at(i, pc) - ref.contact_force[k]));
       pP = std::max(pP, std::abs(ref.contact_force[k] - weight));
       if (k < u.size()) {
         eu = std::max(eu, std::abs(u[k] + ref.vehicle_displacement[k]));  // u up, y_v down

@@ -71,29 +71,30 @@ Differences Compare(const std::string& run_name) {
   d.peak_ratio_cvode = cs.peak_force_ratio;
   d.liftoff_steps = ns.liftoff_steps;
   d.cvode_steps = cs.steps;
-  EXPECT_EQ(hn.columns, hc.columns);
+  EXPECT_EQ(hn.channels, hc.channels);
   EXPECT_EQ(hn.nrows(), hc.nrows());
   const int n = std::min(hn.nrows(), hc.nrows());
   const int nt = c.vehicle->ntyres();
   const int ng = static_cast<int>(c.gauge_names.size());
-  const int tyre0 = hn.Column("W" + c.vehicle->tyres()[0].name + "_force_lbf");
-  const int gauge0 = hn.Column(c.gauge_names[0] + "_defl_in");
-  const Eigen::VectorXd Ps = c.vehicle->StaticTyreLoads() / unit::kPoundForce;
+  const HistoryLayout& lay = hn.layout;
+  const Eigen::VectorXd Ps = c.vehicle->StaticTyreLoads();
   double gmax = 0, gpeak = 0, dP2 = 0, P2 = 0;
   for (int i = 0; i < n; ++i) {
     EXPECT_NEAR(hn.at(i, 0), hc.at(i, 0), 1e-12);
     for (int g = 0; g < ng; ++g) {
-      gmax = std::max(gmax, std::abs(hn.at(i, gauge0 + g) - hc.at(i, gauge0 + g)));
-      gpeak = std::max(gpeak, std::abs(hc.at(i, gauge0 + g)));
+      const int gc = lay.gauge_deflection[static_cast<std::size_t>(g)];
+      gmax = std::max(gmax, std::abs(hn.at(i, gc) - hc.at(i, gc)));
+      gpeak = std::max(gpeak, std::abs(hc.at(i, gc)) / unit::kInch);
     }
     for (int k = 0; k < nt; ++k) {
-      const double dp = hn.at(i, tyre0 + k) - hc.at(i, tyre0 + k);
-      const double dyn = hc.at(i, tyre0 + k) - Ps(k);
+      const int tc = lay.tyre_force[static_cast<std::size_t>(k)];
+      const double dp = hn.at(i, tc) - hc.at(i, tc);
+      const double dyn = hc.at(i, tc) - Ps(k);
       dP2 += dp * dp;
       P2 += dyn * dyn;
     }
   }
-  d.gauge_max = gmax / gpeak;
+  d.gauge_max = gmax / unit::kInch / gpeak;
   d.tyre_rms = std::sqrt(dP2 / P2);
   std::printf("[measured] %s: peak P/Ps Newmark %.5f, CVODE %.5f (rel diff %.2e); gauges max "
               "diff %.2e of peak %.4f in; tyre RMS diff %.2e of dynamic RMS; %ld lift-off "

@@ -59,13 +59,12 @@ struct Road {
 double WorstForceDifference(const TimeHistory& a, const TimeHistory& ref, const VehicleModel& v,
                             double* peak_ratio) {
   EXPECT_EQ(a.nrows(), ref.nrows());
-  EXPECT_EQ(a.columns, ref.columns);
+  EXPECT_EQ(a.channels, ref.channels);
   const Eigen::VectorXd Ps = v.StaticTyreLoads();
   double worst = 0, peak = 0;
   for (int i = 0; i < v.ntyres(); ++i) {
-    const int col = ref.Column("W" + v.tyres()[static_cast<std::size_t>(i)].name + "_force_lbf");
-    EXPECT_GE(col, 0);
-    const double ps = Ps(i) / unit::kPoundForce;
+    const int col = ref.layout.tyre_force.at(static_cast<std::size_t>(i));
+    const double ps = Ps(i);
     for (int r = 0; r < std::min(a.nrows(), ref.nrows()); ++r) {
       worst = std::max(worst, std::abs(a.at(r, col) - ref.at(r, col)) / ps);
       peak = std::max(peak, ref.at(r, col) / ps);

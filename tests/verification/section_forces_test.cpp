@@ -110,7 +110,7 @@ RunOutcome RunStudyRun(const std::string& run, const std::string& form) {
 }
 
 double Col(const TimeHistory& h, int r, const std::string& c) {
-  const int k = h.Column(c);
+  const int k = h.Find(c);
   EXPECT_GE(k, 0) << c;
   return k < 0 ? NAN : h.at(r, k);
 }
@@ -164,16 +164,13 @@ TEST(SectionForces, DynamicBalanceWithInertiaAndDamping) {
 TEST(SectionForces, CrossingAccelerationAndModalAgreement) {
   const RunOutcome fe = RunStudyRun("N_30mph_coupled", "fe");
   const TimeHistory& h = fe.history;
-  const double g = 9.80665;
-
   // Acceleration vs the second central difference of the deflection at M1 (rows 1 ms apart).
   const int ct = 0;
   double worst = 0, scale = 0;
   for (int r = 1; r + 1 < h.nrows(); ++r) {
     const double dt = h.at(r + 1, ct) - h.at(r, ct);
-    const double d2 = (Col(h, r + 1, "M1_defl_in") - 2 * Col(h, r, "M1_defl_in") + Col(h, r - 1, "M1_defl_in")) *
-                      unit::kInch / (dt * dt);
-    const double a = Col(h, r, "M1_accel_g") * g;
+    const double d2 = (Col(h, r + 1, "M1_defl") - 2 * Col(h, r, "M1_defl") + Col(h, r - 1, "M1_defl")) / (dt * dt);
+    const double a = Col(h, r, "M1_accel");  // SI: m, m/s²
     worst = std::max(worst, std::abs(d2 - a));
     scale = std::max(scale, std::abs(a));
   }

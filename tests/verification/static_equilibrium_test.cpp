@@ -70,15 +70,14 @@ TEST(static_equilibrium, BrushyCreekTruckCarriesTable16LoadsForTheWholeRun) {
   double worst = 0, worst_link = 0;
   for (int i = 0; i < veh.ntyres(); ++i) {
     const auto& [name, lbf] = expected[static_cast<std::size_t>(i)];
-    const int col = h.Column("W" + name + "_force_lbf");
-    ASSERT_GE(col, 0) << name;
-    for (int r = 0; r < h.nrows(); ++r) worst = std::max(worst, std::abs(h.at(r, col) / lbf - 1));
+    const int col = h.layout.tyre_force.at(static_cast<std::size_t>(i));
+    ASSERT_EQ(h.channels[static_cast<std::size_t>(col)].stem, "W" + name + "_force");
+    for (int r = 0; r < h.nrows(); ++r) worst = std::max(worst, std::abs(h.at(r, col) / (lbf * unit::kPoundForce) - 1));
   }
   // Axle–frame displacements stay at their static value (0: coordinates from equilibrium).
-  for (const auto& l : veh.links()) {
-    const int col = h.Column("S" + l.name + "_" + l.kind + "_in");
-    ASSERT_GE(col, 0) << l.name;
-    for (int r = 0; r < h.nrows(); ++r) worst_link = std::max(worst_link, std::abs(h.at(r, col)));
+  for (std::size_t l = 0; l < veh.links().size(); ++l) {
+    const int col = h.layout.link_extension.at(l);
+    for (int r = 0; r < h.nrows(); ++r) worst_link = std::max(worst_link, std::abs(h.at(r, col)) / unit::kInch);
   }
   std::printf("[measured] truck on flat road, 3 s: max |P/P_table - 1| = %.2e, max |axle-frame| "
               "= %.2e in, peak ratio %.17g\n", worst, worst_link, sum.peak_force_ratio);
@@ -199,10 +198,10 @@ TEST(static_equilibrium, RandomVehicleStaysAtRestOnAFlatRoad) {
     const VehicleModel v = RandomVehicle(rng, axles);
     RunSummary sum;
     const TimeHistory h = RunOnFlatRoad(v, 20.0, 1.0, &sum);
-    const Eigen::VectorXd Ps = v.StaticTyreLoads() / unit::kPoundForce;
+    const Eigen::VectorXd Ps = v.StaticTyreLoads();
     double worst = 0;
     for (int i = 0; i < v.ntyres(); ++i) {
-      const int col = h.Column("W" + v.tyres()[static_cast<std::size_t>(i)].name + "_force_lbf");
+      const int col = h.layout.tyre_force.at(static_cast<std::size_t>(i));
       for (int r = 0; r < h.nrows(); ++r) worst = std::max(worst, std::abs(h.at(r, col) / Ps(i) - 1));
     }
     EXPECT_LT(worst, kStaticTol) << axles << " axles";

@@ -32,23 +32,22 @@ ModelChannels::ModelChannels(const std::vector<std::string>& tyres,
   std::vector<std::string> axles;
   std::map<std::string, std::vector<std::string>> axle_cols;
   for (const std::string& t : tyres) {
-    const std::string col = "W" + t + "_force_lbf";
-    add({"W" + t, ChannelKind::kTyreForce, dim::kForce, "force", {col}, false, unit::kPoundForce});
+    const std::string col = "W" + t + "_force";
+    add({"W" + t, ChannelKind::kTyreForce, dim::kForce, "force", {col}, false});
     const std::string a = AxleOf(t);
     if (a.empty()) continue;
     if (!axle_cols.count(a)) axles.push_back(a);
     axle_cols[a].push_back(col);
   }
   for (const std::string& a : axles)
-    add({"W" + a, ChannelKind::kAxleForce, dim::kForce, "force", axle_cols[a], false,
-         unit::kPoundForce});
+    add({"W" + a, ChannelKind::kAxleForce, dim::kForce, "force", axle_cols[a], false});
   for (const std::string& g : gauges)
-    add({g, ChannelKind::kGauge, dim::kLength, "defl", {g + "_defl_in"}, false, unit::kInch});
+    add({g, ChannelKind::kGauge, dim::kLength, "defl", {g + "_defl"}, false});
   std::vector<std::string> link_axles;
   std::map<std::string, std::vector<std::string>> link_cols;
   for (const auto& [name, kind] : links) {
-    const std::string col = "S" + name + "_" + kind + "_in";
-    add({"S" + name, ChannelKind::kLink, dim::kLength, kind, {col}, false, unit::kInch});
+    const std::string col = "S" + name + "_" + kind;
+    add({"S" + name, ChannelKind::kLink, dim::kLength, kind, {col}, false});
     if (kind != "suspension") continue;
     const std::string a = AxleOf(name);
     if (a.empty()) continue;
@@ -56,10 +55,8 @@ ModelChannels::ModelChannels(const std::vector<std::string>& tyres,
     link_cols[a].push_back(col);
   }
   for (const std::string& a : link_axles)
-    add({"S" + a, ChannelKind::kAxleLink, dim::kLength, "suspension", link_cols[a], true,
-         unit::kInch});
-  add({"front_station", ChannelKind::kPosition, dim::kLength, "", {"front_station_ft"}, false,
-       unit::kFoot});
+    add({"S" + a, ChannelKind::kAxleLink, dim::kLength, "suspension", link_cols[a], true});
+  add({"front_station", ChannelKind::kPosition, dim::kLength, "", {"front_station"}, false});
 }
 
 ModelChannels ModelChannels::Of(const VehicleModel& v, const std::vector<std::string>& gauges) {
@@ -91,15 +88,14 @@ int SimulatedSeries::Index(std::string_view id) const {
 SimulatedSeries SimulatedChannels(const TimeHistory& h, const ModelChannels& m,
                                   const std::vector<std::string>& ids) {
   SimulatedSeries s;
-  const int ct = h.Column("t_s"), cs = h.Column("front_station_ft");
-  if (ct < 0 || cs < 0)
-    throw InputError("simulated time history has no t_s or front_station_ft column");
+  const int ct = h.layout.time, cs = h.layout.front_station;
+  if (ct < 0 || cs < 0) throw InputError("simulated time history has no time or station channel");
   const int n = h.nrows();
   s.t.resize(static_cast<std::size_t>(n));
   s.front_station.resize(static_cast<std::size_t>(n));
   for (int r = 0; r < n; ++r) {
     s.t[static_cast<std::size_t>(r)] = h.at(r, ct);
-    s.front_station[static_cast<std::size_t>(r)] = h.at(r, cs) * unit::kFoot;
+    s.front_station[static_cast<std::size_t>(r)] = h.at(r, cs);
   }
   for (const std::string& id : ids) {
     const ChannelDef* d = m.Find(id);
@@ -107,14 +103,14 @@ SimulatedSeries SimulatedChannels(const TimeHistory& h, const ModelChannels& m,
       throw InputError(fmt::format("channel \"{}\" is not one of this model's: {}", id, m.ListIds()));
     std::vector<int> cols;
     for (const std::string& c : d->sources) {
-      const int k = h.Column(c);
+      const int k = h.Find(c);
       if (k < 0)
-        throw InputError(fmt::format("channel \"{}\": the simulated time history has no column "
+        throw InputError(fmt::format("channel \"{}\": the simulated time history has no channel "
                                      "\"{}\"", id, c));
       cols.push_back(k);
     }
     std::vector<double> v(static_cast<std::size_t>(n), 0.0);
-    const double scale = d->column_to_si / (d->mean ? double(cols.size()) : 1.0);
+    const double scale = 1.0 / (d->mean ? double(cols.size()) : 1.0);
     for (int r = 0; r < n; ++r) {
       double sum = 0;
       for (int k : cols) sum += h.at(r, k);

@@ -1,14 +1,14 @@
 // channels.hpp — the channels a model can be compared on, and the simulated SI signal of each.
 //
 // Channel ids are those of the `vbi run` time-history columns without their quantity and
-// unit (crossing.hpp, CrossingRecorder):
-//   W<tyre>         tyre force [N]                       column W<tyre>_force_lbf   (W1R)
+// unit (coupling/time_history.hpp, CrossingRecorder):
+//   W<tyre>         tyre force [N]                       channel W<tyre>_force      (W1R)
 //   W<axle>         sum of the axle's tyre forces [N]    W1 = W1R + W1L
-//   <gauge>         girder deflection at a gauge [m]     column <gauge>_defl_in     (G1)
-//   S<link>         link extension [m], + = extension    column S<link>_<kind>_in   (S1R, S23L)
+//   <gauge>         girder deflection at a gauge [m]     channel <gauge>_defl       (G1)
+//   S<link>         link extension [m], + = extension    channel S<link>_<kind>     (S1R, S23L)
 //   S<axle>         mean of the axle's suspension links  S1 = (S1R + S1L)/2; a tandem's walking
 //                   beam corners are named after the tandem (S23R, S23L → S23)
-//   front_station   station of the first axle [m]        column front_station_ft
+//   front_station   station of the first axle [m]        channel front_station
 // The axle of a tyre or suspension link is its name without the side letter R or L ("1R" → "1").
 #pragma once
 
@@ -32,9 +32,8 @@ struct ChannelDef {
   ChannelKind kind = ChannelKind::kGauge;
   Dim dim;               ///< force or length
   std::string quantity;  ///< the word of its recorder column: force, defl, suspension, hitch ("" for front_station)
-  std::vector<std::string> sources;  ///< recorder columns it is made of
+  std::vector<std::string> sources;  ///< stems of the recorder channels it is made of (SI)
   bool mean = false;     ///< combine the sources by their mean (S<axle>), else by their sum
-  double column_to_si = 1;  ///< SI value of one recorder-column unit (lbf, in, ft)
   /// Expected unit, for messages: "a force (N, kN, lbf)" / "a length (m, mm, in)".
   std::string ExpectedUnit() const;
 };
@@ -73,8 +72,8 @@ struct SimulatedSeries {
   int Index(std::string_view id) const;     ///< -1 if absent
 };
 
-/// Extracts the channels `ids` (each one of `m`) from a recorded time history (US units as
-/// the recorder writes them), converts to SI and forms the axle sums and means.
+/// Extracts the channels `ids` (each one of `m`) from a recorded (SI) time history and forms
+/// the axle sums and means.
 /// Throws InputError if an id is unknown or its columns are not in the history.
 SimulatedSeries SimulatedChannels(const TimeHistory& h, const ModelChannels& m,
                                   const std::vector<std::string>& ids);

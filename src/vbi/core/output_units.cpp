@@ -23,9 +23,11 @@ struct QtyUnits {
   const char *us_expr, *si_expr;        // unit expressions (units.hpp grammar; "g" = gravity)
 };
 
-const std::array<QtyUnits, 11>& Units() {
+const std::array<QtyUnits, 13>& Units() {
   constexpr double in = unit::kInch, ft = unit::kFoot, lbf = unit::kPoundForce;
-  static const std::array<QtyUnits, 11> t = {{
+  static const std::array<QtyUnits, 13> t = {{
+      {OutQty::kTime, 1.0, 1.0, "s", "s", "s", "s", "s", "s"},
+      {OutQty::kNone, 1.0, 1.0, "", "", "", "", "1", "1"},
       {OutQty::kStation, ft, 1.0, "ft", "m", "ft", "m", "ft", "m"},
       {OutQty::kDisplacement, in, 1e-3, "in", "mm", "in", "mm", "in", "mm"},
       {OutQty::kForce, lbf, 1e3, "lbf", "kN", "lbf", "kN", "lbf", "kN"},
@@ -148,6 +150,7 @@ std::string OutputUnits::Expr(OutQty q) const {
 }
 
 std::string OutputUnits::Column(std::string_view stem, OutQty q) const {
+  if (q == OutQty::kNone) return std::string(stem);
   return std::string(stem) + "_" + Suffix(q);
 }
 
@@ -157,6 +160,7 @@ ColumnConversion OutputUnits::ConvertColumn(std::string_view us_column) const {
   // The longest US suffix that ends the name after an underscore ("lbf_s_in" before "in").
   const QtyUnits* best = nullptr;
   for (const QtyUnits& u : Units()) {
+    if (u.q == OutQty::kNone || u.q == OutQty::kTime) continue;  // the same in both systems
     const std::string tail = std::string("_") + u.us_suffix;
     if (us_column.size() > tail.size() && us_column.ends_with(tail) &&
         (!best || std::string_view(u.us_suffix).size() > std::string_view(best->us_suffix).size()))

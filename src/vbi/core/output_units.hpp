@@ -15,13 +15,15 @@
 //   damping        lbf·s/in      kN·s/m
 //   mass           lbm           kg
 //   inertia        lbm·ft²       kg·m²      (mass moment of inertia)
+//   time           s             s
+//   none           —             —          ratios, states (columns without suffix)
 //
 // Column names end in `_<suffix>`: `G1_defl_in` ↔ `G1_defl_mm`, `W1R_force_lbf` ↔
 // `W1R_force_kN`, `G1_moment_kipft` ↔ `G1_moment_kNm`, `G1_accel_g` ↔ `G1_accel_m_s2`,
-// `front_station_ft` ↔ `front_station_m`, `speed_mph` ↔ `speed_kmh`. The recorder and the
-// metrics keep US suffixes (their consumers read them by name); writers convert with
-// `ConvertColumn` / `FromUs`, which are the identity in US units (US outputs unchanged to the
-// byte).
+// `front_station_ft` ↔ `front_station_m`, `speed_mph` ↔ `speed_kmh`. Time histories and
+// metrics are SI inside (coupling/time_history.hpp: each channel has a name stem and an
+// OutQty); writers name and convert them with `Column` / `FromSi`. `ConvertColumn` /
+// `FromUs` convert tables that are still built with US names (the IH-35 study's).
 #pragma once
 
 #include <optional>
@@ -51,9 +53,11 @@ std::optional<UnitSystem> UnitSystemOf(std::string_view quantity_text);
 UnitSystem DetectUnitSystem(const ConfigDocument& doc);
 
 /// Kinds of output quantities (the table in the file header).
+/// kTime is seconds in both systems; kNone is a number without unit (a ratio, a state): its
+/// columns have no suffix.
 enum class OutQty {
   kStation, kDisplacement, kForce, kLargeForce, kMoment, kSpeed, kAcceleration, kStiffness,
-  kDamping, kMass, kInertia
+  kDamping, kMass, kInertia, kTime, kNone
 };
 
 /// A column name in the output system and the factor from its US value.
@@ -82,7 +86,7 @@ class OutputUnits {
   std::string Expr(OutQty q) const;
   /// Unit for column names: "in" | "mm", "kipft" | "kNm", "kmh", "m_s2".
   std::string Suffix(OutQty q) const;
-  /// `stem` + "_" + Suffix(q).
+  /// `stem` + "_" + Suffix(q); `stem` alone for kNone.
   std::string Column(std::string_view stem, OutQty q) const;
   /// A column named with a US suffix (`G1_defl_in`) in this system, with its factor; a column
   /// without a unit suffix (`t_s`, `run`, `S1R_slip`) is unchanged.

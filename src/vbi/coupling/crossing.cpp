@@ -84,71 +84,65 @@ InitialVehicleState InitialState(const Crossing& c) {
   return s;
 }
 
-int TimeHistory::Column(const std::string& name) const {
-  for (int c = 0; c < ncols(); ++c)
-    if (columns[static_cast<std::size_t>(c)] == name) return c;
-  return -1;
-}
-
 CrossingRecorder::CrossingRecorder(const Crossing& c) : c_(c) {
-  auto& col = h_.columns;
-  col = {"t_s", "front_station_ft"};
-  tyre_col_ = static_cast<int>(col.size());
-  for (const auto& t : c.vehicle->tyres()) col.push_back("W" + t.name + "_force_lbf");
-  gauge_col_ = static_cast<int>(col.size());
-  for (const auto& g : c.gauge_names) col.push_back(g + "_defl_in");
-  link_col_ = static_cast<int>(col.size());
-  for (const auto& l : c.vehicle->links())
-    col.push_back("S" + l.name + "_" + l.kind + "_in");  // axle–frame: + = extension
+  HistoryLayout& lay = h_.layout;
+  lay.time = h_.Add("t", OutQty::kTime);
+  lay.front_station = h_.Add("front_station", OutQty::kStation);
+  for (const auto& t : c.vehicle->tyres()) lay.tyre_force.push_back(h_.Add("W" + t.name + "_force", OutQty::kForce));
+  for (const auto& g : c.gauge_names) lay.gauge_deflection.push_back(h_.Add(g + "_defl", OutQty::kDisplacement));
+  for (const auto& l : c.vehicle->links())  // axle–frame: + = extension
+    lay.link_extension.push_back(h_.Add("S" + l.name + "_" + l.kind, OutQty::kDisplacement));
   // Nonlinear link laws: force (+ = pulls the link together) and state; non-uniform wheels.
-  law_col_ = static_cast<int>(col.size());
   for (const auto& law : c.vehicle->link_laws()) {
     const std::string& ln = c.vehicle->links()[static_cast<std::size_t>(law.link)].name;
     if (law.kind == LinkLawInstance::Kind::kBumpStop) {
-      col.push_back("S" + ln + "_bumpstop_lbf");
+      lay.law_force.push_back(h_.Add("S" + ln + "_bumpstop", OutQty::kForce));
+      lay.law_state.push_back(-1);
     } else {
-      col.push_back("S" + ln + "_friction_lbf");
-      col.push_back("S" + ln + "_slip");  // coulomb: 0 stick, ±1 slip direction; leaf: ±1 branch
+      lay.law_force.push_back(h_.Add("S" + ln + "_friction", OutQty::kForce));
+      // coulomb: 0 stick, ±1 slip direction; leaf: ±1 branch
+      lay.law_state.push_back(h_.Add("S" + ln + "_slip", OutQty::kNone));
     }
   }
   for (const auto& t : c.vehicle->tyres())
-    if (t.nonuniformity.amplitude != 0) col.push_back("W" + t.name + "_nonuniformity_lbf");
-  // Gauge instruments: readings at the end of the row, so that no other column moves.
+    lay.wheel_nonuniformity.push_back(
+        t.nonuniformity.amplitude != 0 ? h_.Add("W" + t.name + "_nonuniformity", OutQty::kForce) : -1);
+  // Gauge instruments: readings after the channels above, so that none of them moves.
   VBI_CHECK(c.gauge_instruments.empty() || c.gauge_instruments.size() == c.gauge_names.size(),
             "recorder: one instrument entry per gauge");
+  lay.gauge_reading.assign(c.gauge_names.size(), -1);
   for (std::size_t g = 0; g < c.gauge_instruments.size(); ++g)
     if (c.gauge_instruments[g]) {
-      if (reading_col_ < 0) reading_col_ = static_cast<int>(col.size());
-      col.push_back(c.gauge_names[g] + "_reading_in");
+      lay.gauge_reading[g] = h_.Add(c.gauge_names[g] + "_reading", OutQty::kDisplacement);
       instrument_gauge_.push_back(g);
       instruments_.emplace_back(*c.gauge_instruments[g]);
     }
   // Responses (after everything else).
   resp_ = c.responses;
   if (resp_) {
-    response_col_ = static_cast<int>(col.size());
+    lay.first_response = h_.ncols();
     std::vector<ResponseSection> gs;
     for (std::size_t g = 0; g < c.gauge_names.size(); ++g) gs.push_back({c.gauge_names[g], c.gauge_stations[g]});
     for (const auto& sec : resp_->sections()) gs.push_back(sec);  // gauges, then sections
     gauge_resp_ = std::make_unique<GirderResponses>(*c.bridge, gs);
     for (const auto& g : c.gauge_names) {
-      col.push_back(g + "_moment_kipft");
-      col.push_back(g + "_shear_kip");
-      col.push_back(g + "_accel_g");
+      h_.Add(g + "_moment", OutQty::kMoment);
+      h_.Add(g + "_shear", OutQty::kLargeForce);
+      h_.Add(g + "_accel", OutQty::kAcceleration);
     }
     for (int i = 0; i < static_cast<int>(resp_->sections().size()); ++i) {
       const std::string& n = resp_->sections()[static_cast<std::size_t>(i)].name;
-      col.push_back(n + "_defl_in");
-      col.push_back(n + "_moment_kipft");
+      h_.Add(n + "_defl", OutQty::kDisplacement);
+      h_.Add(n + "_moment", OutQty::kMoment);
       if (resp_->at_interior_support(i)) {
-        col.push_back(n + "_shear_left_kip");
-        col.push_back(n + "_shear_right_kip");
+        h_.Add(n + "_shear_left", OutQty::kLargeForce);
+        h_.Add(n + "_shear_right", OutQty::kLargeForce);
       } else {
-        col.push_back(n + "_shear_kip");
+        h_.Add(n + "_shear", OutQty::kLargeForce);
       }
-      col.push_back(n + "_accel_g");
+      h_.Add(n + "_accel", OutQty::kAcceleration);
     }
-    for (const auto& n : resp_->support_names()) col.push_back(n + "_reaction_kip");
+    for (const auto& n : resp_->support_names()) h_.Add(n + "_reaction", OutQty::kLargeForce);
     Ps_ = c.vehicle->StaticTyreLoads();
   }
   defl_.resize(c.gauge_stations.size());
@@ -163,38 +157,38 @@ void CrossingRecorder::Record(double t, const Eigen::VectorXd& P, const Eigen::V
                               const Eigen::VectorXd& wdot, const Eigen::VectorXd& wddot) {
   auto& d = h_.data;
   d.push_back(t);
-  d.push_back((c_.front_start + c_.speed * t) / unit::kFoot);
-  for (int i = 0; i < P.size(); ++i) d.push_back(P(i) / unit::kPoundForce);
+  d.push_back(c_.front_start + c_.speed * t);
+  for (int i = 0; i < P.size(); ++i) d.push_back(P(i));
   for (std::size_t g = 0; g < gauge_rows_.size(); ++g) {
     const ShapeRow& row = gauge_rows_[g];
     double defl = 0;
     for (int k = 0; k < row.size(); ++k) defl += row.N(k) * w(row.idx(k));
     defl_[g] = defl;
-    d.push_back(defl / unit::kInch);
+    d.push_back(defl);
   }
   const Eigen::MatrixXd& L = c_.vehicle->LinkRows();
-  for (int l = 0; l < L.rows(); ++l) d.push_back(L.row(l).dot(u) / unit::kInch);
+  for (int l = 0; l < L.rows(); ++l) d.push_back(L.row(l).dot(u));
   const auto& laws = c_.vehicle->link_laws();
   VBI_CHECK(law_forces.size() == static_cast<Eigen::Index>(laws.size()) &&
                 law_states.size() == law_forces.size(),
             "recorder: one force and state per link law");
   for (std::size_t j = 0; j < laws.size(); ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
-    d.push_back(law_forces(jj) / unit::kPoundForce);
+    d.push_back(law_forces(jj));
     if (laws[j].kind != LinkLawInstance::Kind::kBumpStop) d.push_back(law_states(jj));
   }
   const auto& tyres = c_.vehicle->tyres();
   for (std::size_t i = 0; i < tyres.size(); ++i)
     if (tyres[i].nonuniformity.amplitude != 0) {
       VBI_CHECK(wheel_forces.size() == static_cast<Eigen::Index>(tyres.size()), "recorder: wheel forces");
-      d.push_back(wheel_forces(static_cast<Eigen::Index>(i)) / unit::kPoundForce);
+      d.push_back(wheel_forces(static_cast<Eigen::Index>(i)));
     }
   // Gauge readings: the first row starts each instrument at rest at its static reading.
   const bool first = rows_++ == 0;
   for (std::size_t j = 0; j < instruments_.size(); ++j) {
     const double wg = defl_[instrument_gauge_[j]];
     const double y = first ? instruments_[j].Start(wg) : instruments_[j].Advance(t - t_prev_, wg);
-    d.push_back(y / unit::kInch);
+    d.push_back(y);
   }
   t_prev_ = t;
   if (!resp_) return;
@@ -208,28 +202,26 @@ void CrossingRecorder::Record(double t, const Eigen::VectorXd& P, const Eigen::V
     if (!contact::OnDeck(x, deck)) continue;
     loads_.push_back({x, c_.load_fraction * contact::GirderForce(c_.coupling, P(i), Ps_(i))});
   }
-  constexpr double kKip = 1000.0 * unit::kPoundForce, kKipFt = kKip * unit::kFoot;
-  constexpr double kG = 9.80665;
   gauge_resp_->Dynamic(w, wdot, wddot, loads_, svals_);
   const std::size_t ng = c_.gauge_names.size();
   for (std::size_t g = 0; g < ng; ++g) {
-    d.push_back(svals_.moment[g] / kKipFt);
-    d.push_back(svals_.shear_right[g] / kKip);
-    d.push_back(svals_.acceleration[g] / kG);
+    d.push_back(svals_.moment[g]);
+    d.push_back(svals_.shear_right[g]);
+    d.push_back(svals_.acceleration[g]);
   }
   for (int i = static_cast<int>(ng); i < static_cast<int>(svals_.moment.size()); ++i) {
     const auto iu = static_cast<std::size_t>(i);
-    d.push_back(svals_.deflection[iu] / unit::kInch);
-    d.push_back(svals_.moment[iu] / kKipFt);
+    d.push_back(svals_.deflection[iu]);
+    d.push_back(svals_.moment[iu]);
     if (gauge_resp_->at_interior_support(i)) {
-      d.push_back(svals_.shear_left[iu] / kKip);
-      d.push_back(svals_.shear_right[iu] / kKip);
+      d.push_back(svals_.shear_left[iu]);
+      d.push_back(svals_.shear_right[iu]);
     } else {
-      d.push_back((gauge_resp_->at_deck_end(i) ? svals_.shear_left[iu] : svals_.shear_right[iu]) / kKip);
+      d.push_back(gauge_resp_->at_deck_end(i) ? svals_.shear_left[iu] : svals_.shear_right[iu]);
     }
-    d.push_back(svals_.acceleration[iu] / kG);
+    d.push_back(svals_.acceleration[iu]);
   }
-  for (double R : svals_.reaction) d.push_back(R / kKip);
+  for (double R : svals_.reaction) d.push_back(R);
 }
 
 }  // namespace vbi

@@ -25,6 +25,7 @@
 #include "vbi/bridge/girder_responses.hpp"
 #include "vbi/bridge/structure.hpp"
 #include "vbi/coupling/gauge_instrument.hpp"
+#include "vbi/coupling/time_history.hpp"
 #include "vbi/road/road_profile.hpp"
 #include "vbi/vehicle/vehicle_model.hpp"
 
@@ -80,28 +81,17 @@ struct InitialVehicleState {
 };
 InitialVehicleState InitialState(const Crossing& c);
 
-/// Time history of one crossing: one row per output time.
-struct TimeHistory {
-  std::vector<std::string> columns;  ///< with US units: t_s, front_station_ft, W1R_force_lbf, ...
-                                     ///< (writers convert: core/output_units.hpp)
-  std::vector<double> data;          ///< row-major
-  int ncols() const { return static_cast<int>(columns.size()); }
-  int nrows() const { return columns.empty() ? 0 : static_cast<int>(data.size() / columns.size()); }
-  double at(int row, int col) const { return data[static_cast<std::size_t>(row * ncols() + col)]; }
-  int Column(const std::string& name) const;  ///< -1 if absent
-};
-
-/// Column layout and conversion of a state to one output row, shared by all integrators.
-/// Outputs are in the report's units: time s, stations ft, forces lbf, deflections in.
-/// Gauges with an instrument (Crossing::gauge_instruments) also get a `<gauge>_reading_in`
-/// column, the deflection filtered by the instrument (GaugeInstrument: exact for a deflection
-/// linear between rows, from rest at the first row's static reading); these columns come
-/// last in the row, after every other column, so no other column moves.
-/// With Crossing::responses set, the response columns follow (after the readings): per gauge
-/// `<g>_moment_kipft`, `<g>_shear_kip`, `<g>_accel_g`; per section `<s>_defl_in`,
-/// `<s>_moment_kipft`, `<s>_shear_kip` (at an interior support `<s>_shear_left_kip` and
-/// `<s>_shear_right_kip`), `<s>_accel_g`; per support `<support>_reaction_kip`. Sagging moment
-/// positive, V = dM/dx, deflection and acceleration down, reactions up (g = 9.80665 m/s²).
+/// Records a crossing into a TimeHistory (coupling/time_history.hpp): channel layout and the
+/// conversion of a state to one row, shared by all integrators. Values are SI.
+/// Gauges with an instrument (Crossing::gauge_instruments) also get a `<gauge>_reading`
+/// channel, the deflection filtered by the instrument (GaugeInstrument: exact for a deflection
+/// linear between rows, from rest at the first row's static reading); these channels come
+/// after every other vehicle and gauge channel, so no other channel moves.
+/// With Crossing::responses set, the response channels follow (after the readings): per gauge
+/// `<g>_moment`, `<g>_shear`, `<g>_accel`; per section `<s>_defl`, `<s>_moment`, `<s>_shear`
+/// (at an interior support `<s>_shear_left` and `<s>_shear_right`), `<s>_accel`; per support
+/// `<support>_reaction`. Sagging moment positive, V = dM/dx, deflection and acceleration down,
+/// reactions up. The layout of the history (HistoryLayout) says where each channel is.
 class CrossingRecorder {
  public:
   explicit CrossingRecorder(const Crossing& c);
@@ -116,23 +106,13 @@ class CrossingRecorder {
   /// crossing has responses.
   bool needs_girder_rates() const { return resp_ != nullptr; }
   TimeHistory Take() { return std::move(h_); }
-  /// Indices of the first tyre-force, gauge and link columns.
-  int tyre_col() const { return tyre_col_; }
-  int gauge_col() const { return gauge_col_; }
-  int link_col() const { return link_col_; }
-  /// Index of the first link-law column (S<link>_friction_lbf, S<link>_slip, S<link>_bumpstop_lbf).
-  int law_col() const { return law_col_; }
-  /// Index of the first gauge-reading column (<gauge>_reading_in, instrumented gauges in gauge
-  /// order); -1 if no gauge has an instrument.
-  int reading_col() const { return reading_col_; }
-  /// Index of the first response column; -1 without responses.
-  int response_col() const { return response_col_; }
+  /// Where each channel is (also in the history it makes).
+  const HistoryLayout& layout() const { return h_.layout; }
 
  private:
   const Crossing& c_;
   TimeHistory h_;
   std::vector<ShapeRow> gauge_rows_;
-  int tyre_col_ = 0, gauge_col_ = 0, link_col_ = 0, law_col_ = 0, reading_col_ = -1;
   // Instrumented gauges: the gauge's index and its filter state.
   std::vector<std::size_t> instrument_gauge_;
   std::vector<GaugeInstrument> instruments_;
@@ -142,7 +122,6 @@ class CrossingRecorder {
   // Responses: recovery over gauges + sections (gauges first), per-row scratch.
   const GirderResponses* resp_ = nullptr;
   std::unique_ptr<GirderResponses> gauge_resp_;  // gauges then the model's sections
-  int response_col_ = -1;
   std::vector<PointForce> loads_;
   GirderResponseValues svals_;
   Eigen::VectorXd Ps_;

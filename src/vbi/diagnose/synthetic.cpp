@@ -13,13 +13,10 @@
 namespace vbi {
 
 void UseGaugeReadings(TimeHistory& h) {
-  const std::string suffix = "_reading_in";
-  for (int c = 0; c < h.ncols(); ++c) {
-    const std::string& name = h.columns[static_cast<std::size_t>(c)];
-    if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
-      continue;
-    const int d = h.Column(name.substr(0, name.size() - suffix.size()) + "_defl_in");
-    if (d < 0) continue;
+  const HistoryLayout& lay = h.layout;
+  for (std::size_t g = 0; g < lay.gauge_reading.size(); ++g) {
+    const int c = lay.gauge_reading[g], d = lay.gauge_deflection.at(g);
+    if (c < 0) continue;
     const std::size_t nc = static_cast<std::size_t>(h.ncols());
     for (std::size_t r = 0; r < static_cast<std::size_t>(h.nrows()); ++r)
       h.data[r * nc + static_cast<std::size_t>(d)] = h.data[r * nc + static_cast<std::size_t>(c)];

@@ -5,22 +5,19 @@
 #include <limits>
 
 #include "vbi/core/error.hpp"
-#include "vbi/core/units.hpp"
 #include "vbi/coupling/tyre_contact.hpp"
 
 namespace vbi {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kKip = 1000.0 * unit::kPoundForce, kKipFt = kKip * unit::kFoot, kG = 9.80665;
 
 // One tracked quantity: a history column, and how to read its static value.
 struct Track {
-  std::string response, location, unit;
+  std::string response, location;
   int col = -1;
   // static value: which vector (0 defl, 1 moment, 2 shear_left, 3 shear_right, 4 reaction, -1 none)
   int kind = -1;
   std::size_t index = 0;
-  double scale = 1;  // SI → column unit
   double dmax = -INFINITY, dmin = INFINITY, smax = -INFINITY, smin = INFINITY;
 };
 }  // namespace
@@ -30,11 +27,11 @@ const std::vector<std::string>& ResponseNames() {
   return n;
 }
 
-std::string ResponseUnitSuffix(const std::string& r) {
-  if (r == "deflection") return "in";
-  if (r == "moment") return "kipft";
-  if (r == "acceleration") return "g";
-  return "kip";
+OutQty ResponseQuantity(const std::string& r) {
+  if (r == "deflection") return OutQty::kDisplacement;
+  if (r == "moment") return OutQty::kMoment;
+  if (r == "acceleration") return OutQty::kAcceleration;
+  return OutQty::kLargeForce;
 }
 
 const ResponsePeak* ResponseMetrics::Governing(const std::string& response) const {
@@ -74,10 +71,10 @@ ResponseMetrics ComputeResponseMetrics(const Crossing& c, const TimeHistory& h) 
   const std::size_t ng = c.gauge_names.size();
 
   std::vector<Track> tr;
-  auto add = [&](const std::string& resp, const std::string& loc, const std::string& col,
-                 int kind, std::size_t idx, double scale, const std::string& unit) {
-    Track t{resp, loc, unit, h.Column(col), kind, idx, scale};
-    if (t.col < 0) throw SolverError("response column " + col + " missing from the run history");
+  auto add = [&](const std::string& resp, const std::string& loc, const std::string& stem,
+                 int kind, std::size_t idx) {
+    Track t{resp, loc, h.Find(stem), kind, idx};
+    if (t.col < 0) throw SolverError("response channel " + stem + " missing from the run history");
     tr.push_back(t);
   };
   for (std::size_t i = 0; i < locs.size(); ++i) {
@@ -85,32 +82,32 @@ ResponseMetrics ComputeResponseMetrics(const Crossing& c, const TimeHistory& h) 
     const int ii = static_cast<int>(i);
     // (a support has no deflection, an end support no moment: nothing to amplify there)
     const bool support = i >= ng && (rec.at_interior_support(ii) || rec.at_deck_start(ii) || rec.at_deck_end(ii));
-    if (!support) add("deflection", n, n + "_defl_in", 0, i, 1 / unit::kInch, "in");
+    if (!support) add("deflection", n, n + "_defl", 0, i);
     if (!(i >= ng && (rec.at_deck_start(ii) || rec.at_deck_end(ii))))
-      add("moment", n, n + "_moment_kipft", 1, i, 1 / kKipFt, "kip*ft");
+      add("moment", n, n + "_moment", 1, i);
     if (i < ng) {
-      add("shear", n, n + "_shear_kip", 3, i, 1 / kKip, "kip");
+      add("shear", n, n + "_shear", 3, i);
     } else if (rec.at_interior_support(ii)) {
-      add("shear", n + " left", n + "_shear_left_kip", 2, i, 1 / kKip, "kip");
-      add("shear", n + " right", n + "_shear_right_kip", 3, i, 1 / kKip, "kip");
+      add("shear", n + " left", n + "_shear_left", 2, i);
+      add("shear", n + " right", n + "_shear_right", 3, i);
     } else {
-      add("shear", n, n + "_shear_kip", rec.at_deck_end(ii) ? 2 : 3, i, 1 / kKip, "kip");
+      add("shear", n, n + "_shear", rec.at_deck_end(ii) ? 2 : 3, i);
     }
-    add("acceleration", n, n + "_accel_g", -1, i, 1 / kG, "g");
+    add("acceleration", n, n + "_accel", -1, i);
   }
   for (std::size_t k = 0; k < rec.support_names().size(); ++k) {
     const std::string& n = rec.support_names()[k];
-    add("reaction", n, n + "_reaction_kip", 4, k, 1 / kKip, "kip");
+    add("reaction", n, n + "_reaction", 4, k);
   }
 
   const Eigen::VectorXd Ps = c.vehicle->StaticTyreLoads();
   const double L = c.bridge->length();
   std::vector<PointForce> loads;
   GirderResponseValues sv;
-  const int cf = h.Column("front_station_ft");
-  VBI_CHECK(cf >= 0, "history without front_station_ft");
+  const int cf = h.layout.front_station;
+  VBI_CHECK(cf >= 0, "history without the front station");
   for (int r = 0; r < h.nrows(); ++r) {
-    const double front = h.at(r, cf) * unit::kFoot;
+    const double front = h.at(r, cf);
     loads.clear();
     for (int i = 0; i < c.vehicle->ntyres(); ++i) {
       const double x = front - c.vehicle->tyres()[static_cast<std::size_t>(i)].point.x - c.bridge_start;
@@ -130,14 +127,13 @@ ResponseMetrics ComputeResponseMetrics(const Crossing& c, const TimeHistory& h) 
         case 4: s = sv.reaction[t.index]; break;
         default: s = 0;
       }
-      s *= t.scale;
       t.smax = std::max(t.smax, s);
       t.smin = std::min(t.smin, s);
     }
   }
   ResponseMetrics m;
   for (const Track& t : tr) {
-    ResponsePeak p{t.response, t.location, t.unit};
+    ResponsePeak p{t.response, t.location, ResponseQuantity(t.response)};
     if (h.nrows() == 0) {
       p.peak_dynamic = p.peak_static = p.daf = kNaN;
     } else if (t.kind < 0) {

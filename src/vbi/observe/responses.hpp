@@ -1,8 +1,8 @@
 // responses.hpp — per response and location, the peak of a run, the peak of its static crawl
 // and the dynamic amplification DAF = peak dynamic / peak static (impact factor = DAF − 1).
 //
-// Responses: deflection [in, down], bending moment [kip·ft, sagging +], shear [kip], support
-// reaction [kip, up] and deck acceleration [g] at the gauges, the bridge's sections and the
+// Responses: deflection [m, down], bending moment [N·m, sagging +], shear [N], support
+// reaction [N, up] and deck acceleration [m/s²] at the gauges, the bridge's sections and the
 // supports (the run's response columns, CrossingRecorder). The static crawl is the same
 // vehicle's static tyre loads (× girder load fraction) at each recorded position of the run,
 // solved statically on the FULL FE girder (K u = f: exact statics also for the modal form).
@@ -21,7 +21,7 @@ namespace vbi {
 struct ResponsePeak {
   std::string response;       ///< deflection | moment | shear | reaction | acceleration
   std::string location;       ///< gauge, section ("P1 left" for a side of a pier) or support
-  std::string unit;           ///< in | kip*ft | kip | g
+  OutQty quantity = OutQty::kDisplacement;  ///< of the peaks (SI): displacement, moment, large force, acceleration
   double peak_dynamic = 0;    ///< signed peak of the run, in the governing sense
   double peak_static = 0;     ///< signed peak of the static crawl (0 for acceleration)
   double daf = 0;             ///< |peak_dynamic| / |peak_static| in the governing sense (NaN if no static)
@@ -41,8 +41,9 @@ struct ResponseMetrics {
 
 /// deflection, moment, shear, reaction, acceleration (in that order).
 const std::vector<std::string>& ResponseNames();
-/// Column unit suffix of a response's peak in summary.csv: "in", "kipft", "kip", "kip", "g".
-std::string ResponseUnitSuffix(const std::string& response);
+/// The output quantity of a response's values: displacement, moment, large force (shear,
+/// reaction), acceleration.
+OutQty ResponseQuantity(const std::string& response);
 
 /// Metrics of a history recorded with Crossing::responses set (throws SolverError if the
 /// response columns are missing).

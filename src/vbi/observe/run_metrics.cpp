@@ -5,7 +5,6 @@
 #include <Eigen/SparseCholesky>
 
 #include "vbi/core/error.hpp"
-#include "vbi/core/units.hpp"
 
 namespace vbi {
 
@@ -44,30 +43,33 @@ RunMetrics ComputeRunMetrics(const Crossing& c, const TimeHistory& h) {
   RunMetrics m;
   const int nt = c.vehicle->ntyres(), ng = static_cast<int>(c.gauge_names.size());
   const int nl = static_cast<int>(c.vehicle->links().size());
-  const int ct = h.Column("t_s"), cf = h.Column("front_station_ft");
-  VBI_CHECK(ct == 0 && cf == 1, "unexpected time-history layout");
-  const int tyre0 = 2, gauge0 = tyre0 + nt, link0 = gauge0 + ng;
+  const HistoryLayout& lay = h.layout;
+  VBI_CHECK(lay.front_station >= 0 && static_cast<int>(lay.tyre_force.size()) == nt &&
+                static_cast<int>(lay.gauge_deflection.size()) == ng &&
+                static_cast<int>(lay.link_extension.size()) == nl,
+            "run metrics: the history is not this crossing's");
   const Eigen::VectorXd Ps = c.vehicle->StaticTyreLoads();
   m.wheel_impact.assign(static_cast<std::size_t>(nt), -1.0);
   m.wheel_deck_impact.assign(static_cast<std::size_t>(nt), 0.0);
-  m.gauge_peak_in.assign(static_cast<std::size_t>(ng), 0.0);
-  m.gauge_static_in.assign(static_cast<std::size_t>(ng), 0.0);
+  m.gauge_peak.assign(static_cast<std::size_t>(ng), 0.0);
+  m.gauge_static.assign(static_cast<std::size_t>(ng), 0.0);
   m.gauge_daf.assign(static_cast<std::size_t>(ng), NAN);
   StaticCrawl crawl(c);
   const double L = c.bridge->length();
   for (int r = 0; r < h.nrows(); ++r) {
-    const double front = h.at(r, cf) * unit::kFoot;
+    const double front = h.at(r, lay.front_station);
     for (int i = 0; i < nt; ++i) {
-      const double ratio = h.at(r, tyre0 + i) * unit::kPoundForce / Ps(i);
-      const double s = front - c.vehicle->tyres()[static_cast<std::size_t>(i)].point.x;
       auto iu = static_cast<std::size_t>(i);
+      const double P = h.at(r, lay.tyre_force[iu]);
+      const double ratio = P / Ps(i);
+      const double s = front - c.vehicle->tyres()[iu].point.x;
       m.wheel_impact[iu] = std::max(m.wheel_impact[iu], ratio - 1.0);
       // (a relative margin keeps ties, e.g. a left/right pair on one profile, on the first tyre)
       if (ratio > m.peak_wheel_force_ratio * (1 + 1e-12)) {
         m.peak_wheel_force_ratio = ratio;
-        m.peak_wheel_force_lbf = h.at(r, tyre0 + i);
+        m.peak_wheel_force = P;
         m.peak_wheel = c.vehicle->tyres()[iu].name;
-        m.peak_wheel_station_ft = s / unit::kFoot;
+        m.peak_wheel_station = s;
       }
       const double xb = s - c.bridge_start;
       if (xb > 0 && xb < L) {
@@ -78,20 +80,20 @@ RunMetrics ComputeRunMetrics(const Crossing& c, const TimeHistory& h) {
     const std::vector<double> st = crawl.Deflections(front);
     for (int g = 0; g < ng; ++g) {
       auto gu = static_cast<std::size_t>(g);
-      const double d = h.at(r, gauge0 + g);
-      m.gauge_peak_in[gu] = std::max(m.gauge_peak_in[gu], d);
-      m.gauge_static_in[gu] = std::max(m.gauge_static_in[gu], st[gu] / unit::kInch);
-      if (d > m.peak_deflection_in * (1 + 1e-12)) {
-        m.peak_deflection_in = d;
+      const double d = h.at(r, lay.gauge_deflection[gu]);
+      m.gauge_peak[gu] = std::max(m.gauge_peak[gu], d);
+      m.gauge_static[gu] = std::max(m.gauge_static[gu], st[gu]);
+      if (d > m.peak_deflection * (1 + 1e-12)) {
+        m.peak_deflection = d;
         m.peak_gauge = c.gauge_names[gu];
       }
     }
     for (int l = 0; l < nl; ++l)
-      m.peak_axle_frame_in = std::max(m.peak_axle_frame_in, std::abs(h.at(r, link0 + l)));
+      m.peak_axle_frame = std::max(m.peak_axle_frame, std::abs(h.at(r, lay.link_extension[static_cast<std::size_t>(l)])));
   }
   for (int g = 0; g < ng; ++g) {
     auto gu = static_cast<std::size_t>(g);
-    if (m.gauge_static_in[gu] > 0) m.gauge_daf[gu] = m.gauge_peak_in[gu] / m.gauge_static_in[gu];
+    if (m.gauge_static[gu] > 0) m.gauge_daf[gu] = m.gauge_peak[gu] / m.gauge_static[gu];
   }
   return m;
 }

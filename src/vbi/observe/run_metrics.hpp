@@ -11,19 +11,20 @@
 
 namespace vbi {
 
+/// SI throughout; writers convert (summary.csv: report/study_output.cpp).
 struct RunMetrics {
   double peak_wheel_force_ratio = 0;  ///< max over tyres and time of P/P_s [-]
-  double peak_wheel_force_lbf = 0;    ///< the force at that peak [lbf]
+  double peak_wheel_force = 0;        ///< the force at that peak [N]
   std::string peak_wheel;             ///< tyre of the peak
-  double peak_wheel_station_ft = 0;   ///< its station at the peak [ft]
+  double peak_wheel_station = 0;      ///< its station at the peak [m]
   double peak_deck_force_ratio = 0;   ///< max P/P_s while the tyre is on the deck [-]
-  double peak_deflection_in = 0;      ///< max downward deflection over gauges [in]
+  double peak_deflection = 0;         ///< max downward deflection over gauges [m]
   std::string peak_gauge;
-  double peak_axle_frame_in = 0;      ///< max |axle–frame relative displacement| [in]
+  double peak_axle_frame = 0;         ///< max |axle–frame relative displacement| [m]
   std::vector<double> wheel_impact;   ///< per tyre: max(P/P_s) − 1 [-]
   std::vector<double> wheel_deck_impact;  ///< per tyre: max(P/P_s) − 1 while on the deck [-]
-  std::vector<double> gauge_peak_in;  ///< per gauge: max downward deflection [in]
-  std::vector<double> gauge_static_in;///< per gauge: max static-crawl deflection [in]
+  std::vector<double> gauge_peak;     ///< per gauge: max downward deflection [m]
+  std::vector<double> gauge_static;   ///< per gauge: max static-crawl deflection [m]
   std::vector<double> gauge_daf;      ///< per gauge: dynamic amplification peak/static [-]
 };
 

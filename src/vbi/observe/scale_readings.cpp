@@ -15,7 +15,8 @@ namespace vbi {
 std::vector<ScaleReading> ReadScales(const Crossing& c, const TimeHistory& h,
                                      const std::vector<ScaleSpec>& scales, double a) {
   std::vector<ScaleReading> out;
-  const int cf = h.Column("front_station_ft"), ct = h.Column("t_s");
+  const int cf = h.layout.front_station, ct = h.layout.time;
+  VBI_CHECK(cf >= 0 && ct >= 0, "scale readings: a history without time and station");
   const auto& tyres = c.vehicle->tyres();
   for (const auto& sc : scales) {
     const double lo = sc.position + a / 2, hi = sc.position + sc.platform - a / 2;
@@ -25,7 +26,7 @@ std::vector<ScaleReading> ReadScales(const Crossing& c, const TimeHistory& h,
                                    a / unit::kInch));
     for (std::size_t i = 0; i < tyres.size(); ++i) {
       if (tyres[i].path != sc.path) continue;
-      const int col = h.Column("W" + tyres[i].name + "_force_lbf");
+      const int col = h.layout.tyre_force.at(i);
       ScaleReading r;
       r.scale = sc.name;
       r.tyre = tyres[i].name;
@@ -44,8 +45,8 @@ std::vector<ScaleReading> ReadScales(const Crossing& c, const TimeHistory& h,
       bool on = false;
       double t_prev = 0;
       for (int row = 0; row < h.nrows(); ++row) {
-        const double s = h.at(row, cf) * unit::kFoot - tyres[i].point.x;
-        double p = h.at(row, col);
+        const double s = h.at(row, cf) - tyres[i].point.x;
+        double p = h.at(row, col) / unit::kPoundForce;  // (the readings are in lbf)
         if (cell) {
           // Share of the contact length [s − a/2, s + a/2] on the platform.
           const double share = a > 0 ? std::clamp((std::min(s + a / 2, sc.position + sc.platform) -

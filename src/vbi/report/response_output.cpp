@@ -14,32 +14,25 @@ namespace vbi {
 namespace {
 std::string N6(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "nan"; }
 const std::vector<std::string> kDafResponses = {"deflection", "moment", "shear", "reaction"};
-// The output quantity of a response's values.
-OutQty QtyOf(const std::string& response) {
-  if (response == "deflection") return OutQty::kDisplacement;
-  if (response == "moment") return OutQty::kMoment;
-  if (response == "acceleration") return OutQty::kAcceleration;
-  return OutQty::kLargeForce;
-}
 }  // namespace
 
-void AppendResponseHeader(const StudyModel& m, std::vector<std::string>& h) {
+void AppendResponseHeader(const StudyModel& m, std::vector<Channel>& h) {
   if (!m.responses) return;
   for (const auto& r : kDafResponses) {
-    const std::string u = ResponseUnitSuffix(r);
-    h.push_back(r + "_location");
-    h.push_back(r + "_peak_" + u);
-    h.push_back(r + "_static_" + u);
-    h.push_back(r + "_daf");
+    h.push_back({r + "_location", OutQty::kNone});
+    h.push_back({r + "_peak", ResponseQuantity(r)});
+    h.push_back({r + "_static", ResponseQuantity(r)});
+    h.push_back({r + "_daf", OutQty::kNone});
   }
-  h.push_back("acceleration_location");
-  h.push_back("acceleration_peak_g");
+  h.push_back({"acceleration_location", OutQty::kNone});
+  h.push_back({"acceleration_peak", OutQty::kAcceleration});
 }
 
-void AppendResponseRow(const StudyModel& m, const RunOutcome& r,
-                       const std::vector<ColumnConversion>& conv, std::vector<std::string>& row) {
+void AppendResponseRow(const StudyModel& m, const RunOutcome& r, const std::vector<Channel>& header,
+                       std::vector<std::string>& row) {
   if (!m.responses) return;
-  auto num = [&](double us) { row.push_back(N6(us * conv.at(row.size()).factor)); };
+  const OutputUnits u(m.experiment.output_units);
+  auto num = [&](double si) { row.push_back(N6(u.FromSi(header.at(row.size()).quantity, si))); };
   for (const auto& name : kDafResponses) {
     const ResponsePeak* p = r.responses.Governing(name);
     row.push_back(p ? p->location : "");
@@ -62,12 +55,12 @@ std::string WriteResponseOutputs(const StudyModel& m, const std::vector<RunOutco
        << ",coupling,response,location,unit,peak_dynamic,peak_static,daf,impact_factor\n";
     for (const auto& r : runs)
       for (const auto& p : r.responses.peaks) {
-        const OutQty q = QtyOf(p.response);
+        const OutQty q = p.quantity;
         os << fmt::format("{},{},{},{},{},{},\"{}\",{},{},{},{},{}\n", r.spec.name,
                           m.VehicleOf(r.spec).name(), r.spec.profile,
                           N6(u.FromSi(OutQty::kSpeed, r.spec.speed)), ToString(r.spec.coupling),
-                          p.response, p.location, u.si() ? u.Expr(q) : p.unit,
-                          N6(u.FromUs(q, p.peak_dynamic)), N6(u.FromUs(q, p.peak_static)), N6(p.daf),
+                          p.response, p.location, u.Expr(q),
+                          N6(u.FromSi(q, p.peak_dynamic)), N6(u.FromSi(q, p.peak_static)), N6(p.daf),
                           N6(p.daf - 1));
       }
   }

@@ -18,12 +18,13 @@
 
 namespace vbi {
 
-/// Appends the response columns to a summary header (nothing for a model without a girder).
-void AppendResponseHeader(const StudyModel& m, std::vector<std::string>& header);
-/// Appends one run's response figures (same order as AppendResponseHeader), each value
-/// multiplied by the factor of its column in `conv` (the whole row's, OutputUnits::ConvertColumns).
-void AppendResponseRow(const StudyModel& m, const RunOutcome& r,
-                       const std::vector<ColumnConversion>& conv, std::vector<std::string>& row);
+/// Appends the response columns (stem and quantity) to a summary header (nothing for a model
+/// without a girder).
+void AppendResponseHeader(const StudyModel& m, std::vector<Channel>& header);
+/// Appends one run's response figures (same order as AppendResponseHeader), each SI value in
+/// the output unit of its column in `header` (the whole row's).
+void AppendResponseRow(const StudyModel& m, const RunOutcome& r, const std::vector<Channel>& header,
+                       std::vector<std::string>& row);
 /// Writes responses.csv and plots/daf_vs_speed.{gp,svg}; returns the report's Markdown
 /// paragraph about them ("" without a girder).
 std::string WriteResponseOutputs(const StudyModel& m, const std::vector<RunOutcome>& runs,

@@ -50,17 +50,14 @@ std::string Join(const std::vector<std::string>& v, const std::string& sep) {
 
 // Formatted into one buffer and written at once (38 MB for the Brushy Creek study: a string
 // and a stream insertion per value took longer than the solve).
-// Columns in the output units (output_units.hpp; the recorder names them in US units).
+// Columns in the output units (output_units.hpp; the history is SI).
 void WriteTimeHistory(const TimeHistory& h, const OutputUnits& u, std::ostream& os) {
   fmt::memory_buffer buf;
-  const std::vector<ColumnConversion> conv = u.ConvertColumns(h.columns);
-  std::vector<std::string> names;
-  for (const auto& c : conv) names.push_back(c.name);
-  fmt::format_to(std::back_inserter(buf), "{}\n", Join(names, ","));
+  fmt::format_to(std::back_inserter(buf), "{}\n", Join(h.ColumnNames(u), ","));
   for (int r = 0; r < h.nrows(); ++r) {
     for (int c = 0; c < h.ncols(); ++c) {
       if (c) buf.push_back(',');
-      fmt::format_to(std::back_inserter(buf), "{:.7g}", h.at(r, c) * conv[static_cast<std::size_t>(c)].factor);
+      fmt::format_to(std::back_inserter(buf), "{:.7g}", u.FromSi(h.channels[static_cast<std::size_t>(c)].quantity, h.at(r, c)));
     }
     buf.push_back('\n');
   }
@@ -93,17 +90,18 @@ void WriteDecayTable(const StudyModel& m, const std::vector<RunOutcome>& runs,
     if (!shown.count(r.spec.name) || r.history.nrows() == 0) continue;
     const VehicleModel& v = m.VehicleOf(r.spec);
     const TimeHistory& h = r.history;
-    const double t_end = h.at(h.nrows() - 1, 0);
+    const double t_end = h.end_time();
     const double t_free = t_end - m.experiment.solver.free_vibration;
-    for (const auto& ln : v.links()) {
+    const int ct = h.layout.time;
+    for (std::size_t l = 0; l < v.links().size(); ++l) {
+      const Link& ln = v.links()[l];
       if (ln.kind != "suspension") continue;
-      const int c = h.Column("S" + ln.name + "_" + ln.kind + "_in");
-      if (c < 0) continue;
+      const int c = h.layout.link_extension.at(l);
       std::vector<double> t, x;
       for (int row = 0; row < h.nrows(); ++row)
-        if (h.at(row, 0) >= t_free) {
-          t.push_back(h.at(row, 0) - t_free);
-          x.push_back(h.at(row, c) * unit::kInch);
+        if (h.at(row, ct) >= t_free) {
+          t.push_back(h.at(row, ct) - t_free);
+          x.push_back(h.at(row, c));
         }
       const DecayFit d = FitDecay(t, x);
       if (!header) {
@@ -220,8 +218,9 @@ double FindingValue(const StudyModel& m, const std::vector<RunOutcome>& runs, co
   if (!r) return NAN;
   if (f.metric == "peak_wheel_force_ratio") return r->metrics.peak_wheel_force_ratio;
   if (f.metric == "peak_deck_force_ratio") return r->metrics.peak_deck_force_ratio;
-  if (f.metric == "peak_deflection_in") return r->metrics.peak_deflection_in;
-  if (f.metric == "peak_axle_frame_in") return r->metrics.peak_axle_frame_in;
+  // (a finding's range is in the unit its metric names)
+  if (f.metric == "peak_deflection_in") return r->metrics.peak_deflection / unit::kInch;
+  if (f.metric == "peak_axle_frame_in") return r->metrics.peak_axle_frame / unit::kInch;
   if (f.metric == "peak_force_change_pct") {
     const RunOutcome* b = FindRun(runs, f.versus);
     if (!b) return NAN;
@@ -232,57 +231,61 @@ double FindingValue(const StudyModel& m, const std::vector<RunOutcome>& runs, co
 }
 
 namespace {
-// summary.csv's columns with US unit suffixes, as the metrics hold them.
-std::vector<std::string> UsSummaryHeader(const StudyModel& m) {
-  std::vector<std::string> h = {"run", "profile", "speed_mph", "coupling", "integrator",
-                                "peak_wheel_force_ratio", "peak_wheel", "peak_wheel_station_ft",
-                                "peak_wheel_force_lbf", "peak_deck_force_ratio",
-                                "peak_deflection_in", "peak_gauge", "peak_axle_frame_in"};
+// summary.csv's columns: name stem and quantity (text and plain numbers: kNone).
+std::vector<Channel> SummaryColumns(const StudyModel& m) {
+  constexpr OutQty kNo = OutQty::kNone;
+  std::vector<Channel> h = {{"run", kNo}, {"profile", kNo}, {"speed", OutQty::kSpeed},
+                            {"coupling", kNo}, {"integrator", kNo},
+                            {"peak_wheel_force_ratio", kNo}, {"peak_wheel", kNo},
+                            {"peak_wheel_station", OutQty::kStation},
+                            {"peak_wheel_force", OutQty::kForce}, {"peak_deck_force_ratio", kNo},
+                            {"peak_deflection", OutQty::kDisplacement}, {"peak_gauge", kNo},
+                            {"peak_axle_frame", OutQty::kDisplacement}};
   for (const auto& g : m.bridge_spec.gauges) {
-    h.push_back(g.name + "_peak_in");
-    h.push_back(g.name + "_static_in");
-    h.push_back(g.name + "_dynamic_amplification");
+    h.push_back({g.name + "_peak", OutQty::kDisplacement});
+    h.push_back({g.name + "_static", OutQty::kDisplacement});
+    h.push_back({g.name + "_dynamic_amplification", kNo});
   }
   if (m.single_vehicle())  // per-wheel columns; with several vehicles: wheels.csv
     for (const auto& t : m.vehicle->tyres()) {
-      h.push_back("W" + t.name + "_impact_factor");
-      h.push_back("W" + t.name + "_deck_impact_factor");
+      h.push_back({"W" + t.name + "_impact_factor", kNo});
+      h.push_back({"W" + t.name + "_deck_impact_factor", kNo});
     }
-  h.push_back("steps");
+  h.push_back({"steps", kNo});
   AppendResponseHeader(m, h);  // girder responses (response_output.hpp), after every older column
   return h;
 }
 }  // namespace
 
 std::vector<std::string> SummaryHeader(const StudyModel& m) {
+  const OutputUnits u(m.experiment.output_units);
   std::vector<std::string> h;
-  for (const auto& c : OutputUnits(m.experiment.output_units).ConvertColumns(UsSummaryHeader(m)))
-    h.push_back(c.name);
+  for (const Channel& c : SummaryColumns(m)) h.push_back(u.Column(c.stem, c.quantity));
   return h;
 }
 
 std::vector<std::string> SummaryRow(const StudyModel& m, const RunOutcome& r) {
   const RunMetrics& x = r.metrics;
-  // Each value in its column's output unit (factor 1 for unitless columns and in US units).
-  const std::vector<ColumnConversion> conv =
-      OutputUnits(m.experiment.output_units).ConvertColumns(UsSummaryHeader(m));
+  // Each SI value in its column's output unit.
+  const OutputUnits u(m.experiment.output_units);
+  const std::vector<Channel> cols = SummaryColumns(m);
   std::vector<std::string> row;
-  auto num = [&](double us) { row.push_back(Num(us * conv.at(row.size()).factor)); };
+  auto num = [&](double si) { row.push_back(Num(u.FromSi(cols.at(row.size()).quantity, si))); };
   row = {r.spec.name, r.spec.profile};
-  num(r.spec.speed / unit::kMph);
+  num(r.spec.speed);
   row.push_back(ToString(r.spec.coupling));
   row.push_back(r.spec.integrator.value_or(m.experiment.solver.integrator));
   num(x.peak_wheel_force_ratio);
   row.push_back(x.peak_wheel);
-  num(x.peak_wheel_station_ft);
-  num(x.peak_wheel_force_lbf);
+  num(x.peak_wheel_station);
+  num(x.peak_wheel_force);
   num(x.peak_deck_force_ratio);
-  num(x.peak_deflection_in);
+  num(x.peak_deflection);
   row.push_back(x.peak_gauge);
-  num(x.peak_axle_frame_in);
-  for (std::size_t g = 0; g < x.gauge_peak_in.size(); ++g) {
-    num(x.gauge_peak_in[g]);
-    num(x.gauge_static_in[g]);
+  num(x.peak_axle_frame);
+  for (std::size_t g = 0; g < x.gauge_peak.size(); ++g) {
+    num(x.gauge_peak[g]);
+    num(x.gauge_static[g]);
     num(x.gauge_daf[g]);
   }
   for (std::size_t i = 0; m.single_vehicle() && i < x.wheel_impact.size(); ++i) {
@@ -290,7 +293,7 @@ std::vector<std::string> SummaryRow(const StudyModel& m, const RunOutcome& r) {
     num(x.wheel_deck_impact[i]);
   }
   row.push_back(std::to_string(r.summary.steps));
-  AppendResponseRow(m, r, conv, row);
+  AppendResponseRow(m, r, cols, row);
   return row;
 }
 
@@ -475,9 +478,9 @@ void WriteStudy(const StudyModel& m, const std::vector<RunOutcome>& runs, Output
   for (const auto& r : runs)
     fmt::print(md, "| {} | {:.3f} ({}, {:.1f}) | {:.3f} | {:.{}f} ({}) | {:.{}f} | {} |\n", r.spec.name,
                r.metrics.peak_wheel_force_ratio, r.metrics.peak_wheel,
-               u.FromUs(OutQty::kStation, r.metrics.peak_wheel_station_ft), r.metrics.peak_deck_force_ratio,
-               u.FromUs(OutQty::kDisplacement, r.metrics.peak_deflection_in), dd, r.metrics.peak_gauge,
-               u.FromUs(OutQty::kDisplacement, r.metrics.peak_axle_frame_in), da, r.summary.steps);
+               u.FromSi(OutQty::kStation, r.metrics.peak_wheel_station), r.metrics.peak_deck_force_ratio,
+               u.FromSi(OutQty::kDisplacement, r.metrics.peak_deflection), dd, r.metrics.peak_gauge,
+               u.FromSi(OutQty::kDisplacement, r.metrics.peak_axle_frame), da, r.summary.steps);
   fmt::print(md, "\nPer-gauge dynamic amplification and per-wheel impact factors: `summary.csv`.\n\n");
   fmt::print(md, "{}", responses_md);
   if (e.solver.write_plots && e.report.plots != "none")

@@ -42,21 +42,10 @@ std::string Join(const std::vector<std::string>& v, const std::string& sep) {
   return s;
 }
 
-// The column whose name starts with `prefix` (the unit follows it): index or -1.
-int ColumnStarting(const TimeHistory& h, const std::string& prefix) {
+// Row r of `h` in the output units, as CSV cells.
+void WriteRow(const TimeHistory& h, int r, const OutputUnits& u, std::ostream& os) {
   for (int c = 0; c < h.ncols(); ++c)
-    if (h.columns[static_cast<std::size_t>(c)].starts_with(prefix)) return c;
-  return -1;
-}
-std::string UnitSuffix(const TimeHistory& h, int c, std::size_t prefix_size) {
-  return c < 0 ? std::string() : h.columns[static_cast<std::size_t>(c)].substr(prefix_size);
-}
-// SI value of one unit of a column suffix ("in", "mm", "m", "ft").
-double LengthUnit(const std::string& u) {
-  if (u == "in") return unit::kInch;
-  if (u == "ft") return unit::kFoot;
-  if (u == "mm") return 1e-3;
-  return 1.0;
+    os << (c ? "," : "") << fmt::format("{:.7g}", u.FromSi(h.channels[static_cast<std::size_t>(c)].quantity, h.at(r, c)));
 }
 
 // One plot, drawn into every format asked for.
@@ -92,10 +81,10 @@ std::string LinkStyle(const std::string& name, std::map<std::string, std::size_t
   return fmt::format("lw 1.5 {}lc rgb '{}'", left ? "dt 2 " : "", Colour(ci));
 }
 
-// Time of the first row where column `c` minus `offset` reaches `s` (NaN if never).
+// Time of the first row where channel `c` minus `offset` reaches `s` (NaN if never).
 double TimeAt(const TimeHistory& h, int c, double offset, double s) {
   for (int r = 0; r < h.nrows(); ++r)
-    if (h.at(r, c) - offset >= s) return h.at(r, 0);
+    if (h.at(r, c) - offset >= s) return h.at(r, h.layout.time);
   return NAN;
 }
 
@@ -104,17 +93,16 @@ double TimeAt(const TimeHistory& h, int c, double offset, double s) {
 void WriteStrided(const TimeHistory& h, const std::vector<int>& cols, int points, const OutputUnits& u,
                   std::ostream& os) {
   std::vector<std::string> names;
-  std::vector<double> factor;
   for (int c : cols) {
-    const ColumnConversion cc = u.ConvertColumn(h.columns[static_cast<std::size_t>(c)]);
-    names.push_back(cc.name);
-    factor.push_back(cc.factor);
+    const Channel& ch = h.channels[static_cast<std::size_t>(c)];
+    names.push_back(u.Column(ch.stem, ch.quantity));
   }
   os << Join(names, ",") << "\n";
   const int stride = std::max(1, h.nrows() / std::max(1, points));
   for (int r = 0; r < h.nrows(); r += stride) {
     for (std::size_t k = 0; k < cols.size(); ++k)
-      os << (k ? "," : "") << fmt::format("{:.7g}", h.at(r, cols[k]) * factor[k]);
+      os << (k ? "," : "")
+         << fmt::format("{:.7g}", u.FromSi(h.channels[static_cast<std::size_t>(cols[k])].quantity, h.at(r, cols[k])));
     os << "\n";
   }
 }
@@ -128,59 +116,32 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
   const std::string su = u.Symbol(OutQty::kStation);
   std::vector<Plot> out;
   if (h.nrows() == 0) return out;
-  const int cf = h.Column("front_station_ft");  // the recorder's (US) column; the same index in `d`
-  const double station_factor = u.ConvertColumn("front_station_ft").factor;
+  const HistoryLayout& lay = h.layout;
+  const int cf = lay.front_station;  // the same channels in `d`
   const int ng = static_cast<int>(m.bridge_spec.gauges.size());
 
   // Decimated history plus the static-crawl deflection of each gauge at each kept row.
-  TimeHistory d;
-  {
-    std::ostringstream os;
-    WriteDecimatedHistory(h, kPlotPoints, os);
-    std::istringstream in(os.str());
-    std::string line;
-    std::getline(in, line);
-    d.columns = h.columns;
-    while (std::getline(in, line)) {
-      std::stringstream ls(line);
-      std::string cell;
-      while (std::getline(ls, cell, ',')) d.data.push_back(std::stod(cell));
-    }
-    // In the output units (the identity in US units).
-    const std::vector<ColumnConversion> conv = u.ConvertColumns(h.columns);
-    for (std::size_t c = 0; c < conv.size(); ++c) {
-      d.columns[c] = conv[c].name;
-      if (conv[c].factor != 1.0)
-        for (std::size_t k = c; k < d.data.size(); k += conv.size()) d.data[k] *= conv[c].factor;
-    }
-  }
+  const TimeHistory d = DecimateHistory(h, kPlotPoints);
   std::vector<int> gauge_col, static_col;
-  std::vector<std::string> gauge_unit;
-  for (int k = 0; k < ng; ++k) {
-    const std::string g = m.bridge_spec.gauges[static_cast<std::size_t>(k)].name;
-    gauge_col.push_back(ColumnStarting(d, g + "_defl_"));
-    gauge_unit.push_back(UnitSuffix(d, gauge_col.back(), g.size() + 6));
-  }
-  std::vector<std::vector<double>> crawl;  // per row, per gauge [column unit]
+  for (int k = 0; k < ng; ++k)
+    gauge_col.push_back(k < static_cast<int>(lay.gauge_deflection.size()) ? lay.gauge_deflection[static_cast<std::size_t>(k)] : -1);
+  const std::string gauge_unit = u.Suffix(OutQty::kDisplacement);
+  std::vector<std::vector<double>> crawl;  // per row, per gauge [m]
   if (ng > 0 && m.experiment.has_bridge() && cf >= 0) {
     const Crossing c = MakeCrossing(m, r.spec);
     const StaticCrawl sc(c);
-    for (int row = 0; row < d.nrows(); ++row) {
-      std::vector<double> s = sc.Deflections(d.at(row, cf) * LengthUnit(u.Suffix(OutQty::kStation)));
-      for (int k = 0; k < ng; ++k) s[static_cast<std::size_t>(k)] /= LengthUnit(gauge_unit[static_cast<std::size_t>(k)]);
-      crawl.push_back(std::move(s));
-    }
+    for (int row = 0; row < d.nrows(); ++row) crawl.push_back(sc.Deflections(d.at(row, cf)));
   }
   {
     std::ofstream os(dir / "data" / (name + ".csv"));
-    std::vector<std::string> cols = d.columns;
+    std::vector<std::string> cols = d.ColumnNames(u);
     for (int k = 0; k < ng && !crawl.empty(); ++k)
-      cols.push_back(m.bridge_spec.gauges[static_cast<std::size_t>(k)].name + "_static_" + gauge_unit[static_cast<std::size_t>(k)]);
+      cols.push_back(u.Column(m.bridge_spec.gauges[static_cast<std::size_t>(k)].name + "_static", OutQty::kDisplacement));
     os << Join(cols, ",") << "\n";
     for (int row = 0; row < d.nrows(); ++row) {
-      for (int c = 0; c < d.ncols(); ++c) os << (c ? "," : "") << fmt::format("{:.7g}", d.at(row, c));
+      WriteRow(d, row, u, os);
       for (double s : crawl.empty() ? std::vector<double>{} : crawl[static_cast<std::size_t>(row)])
-        os << "," << fmt::format("{:.7g}", s);
+        os << "," << fmt::format("{:.7g}", u.FromSi(OutQty::kDisplacement, s));
       os << "\n";
     }
   }
@@ -188,9 +149,9 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
   const std::string csv = Q("data/" + name + ".csv");
 
   const bool bridge = m.experiment.has_bridge();
-  // Deck start and end: in the output unit (plots over station) and in ft (the recorder's).
-  const double deck0_ft = m.experiment.approach_length / unit::kFoot;
-  const double deck1_ft = (m.experiment.approach_length + (bridge ? m.bridge->length() : 0)) / unit::kFoot;
+  // Deck start and end [m], and in the output unit (plots over station).
+  const double deck0_si = m.experiment.approach_length;
+  const double deck1_si = m.experiment.approach_length + (bridge ? m.bridge->length() : 0);
   const double deck0 = u.FromSi(OutQty::kStation, m.experiment.approach_length);
   const double deck1 = u.FromSi(OutQty::kStation, m.experiment.approach_length + (bridge ? m.bridge->length() : 0));
   std::string deck_marks;
@@ -206,13 +167,14 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
   if (cf >= 0) {
     std::map<long long, std::size_t> axle_colour;
     double smin = 1e300, smax = -1e300;
-    const double f0 = h.at(0, cf) * station_factor, f1 = h.at(h.nrows() - 1, cf) * station_factor;
+    const double f0 = u.FromSi(OutQty::kStation, h.at(0, cf));
+    const double f1 = u.FromSi(OutQty::kStation, h.at(h.nrows() - 1, cf));
     std::vector<std::string> ratio, force;
-    std::string force_unit;
-    for (const Tyre& t : v.tyres()) {
-      const int c = ColumnStarting(d, "W" + t.name + "_force_");
+    const std::string force_unit = u.Suffix(OutQty::kForce);
+    for (std::size_t ti = 0; ti < v.tyres().size(); ++ti) {
+      const Tyre& t = v.tyres()[ti];
+      const int c = ti < lay.tyre_force.size() ? lay.tyre_force[ti] : -1;
       if (c < 0) continue;
-      force_unit = UnitSuffix(d, c, t.name.size() + 8);
       const double x = u.FromSi(OutQty::kStation, t.point.x);
       smin = std::min(smin, f0 - x);
       smax = std::max(smax, f1 - x);
@@ -222,9 +184,8 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
       const std::string style =
           left ? fmt::format("with linespoints lw 1.5 dt 2 pt 6 ps 0.6 pi 60 lc rgb '{}'", Colour(ci))
                : fmt::format("with lines lw 1.5 lc rgb '{}'", Colour(ci));
-      const double unit_force = force_unit == "lbf" ? unit::kPoundForce : force_unit == "kN" ? 1e3 : 1.0;
       ratio.push_back(fmt::format("{} skip 1 using (${}-{:.6g}):(${}/{:.6g}) {} title {}", csv, cf + 1,
-                                  x, c + 1, t.static_load / unit_force, style, Q(t.name)));
+                                  x, c + 1, u.FromSi(OutQty::kForce, t.static_load), style, Q(t.name)));
       force.push_back(fmt::format("{} skip 1 using (${}-{:.6g}):{} {} title {}", csv, cf + 1, x,
                                   c + 1, style, Q(t.name)));
     }
@@ -273,11 +234,11 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
       std::ostringstream b;
       b << "set title " << Q(name + ": girder deflection at the gauges (+ down); dashed: static crawl") << "\n";
       b << "set tmargin 3\nset key outside right top\nset xlabel 'time [s]'\n";
-      b << "set ylabel " << Q("deflection [" + gauge_unit.front() + "]") << "\n";
+      b << "set ylabel " << Q("deflection [" + gauge_unit + "]") << "\n";
       if (bridge && cf >= 0) {
         double rear = 0;
-        for (const Tyre& t : v.tyres()) rear = std::max(rear, t.point.x / unit::kFoot);
-        const double on = TimeAt(h, cf, 0, deck0_ft), off = TimeAt(h, cf, rear, deck1_ft);
+        for (const Tyre& t : v.tyres()) rear = std::max(rear, t.point.x);
+        const double on = TimeAt(h, cf, 0, deck0_si), off = TimeAt(h, cf, rear, deck1_si);
         int k = 0;
         for (const auto& [t, label] : {std::pair{on, "front axle on deck"}, std::pair{off, "last axle off deck"}})
           if (std::isfinite(t)) {
@@ -294,14 +255,11 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
   // Axle–frame displacements vs time.
   {
     std::vector<std::string> l;
-    std::string u;
     std::map<std::string, std::size_t> colours;
     for (std::size_t k = 0; k < v.links().size(); ++k) {
       const Link& ln = v.links()[k];
-      const std::string prefix = "S" + ln.name + "_" + ln.kind + "_";
-      const int c = ColumnStarting(d, prefix);
+      const int c = k < lay.link_extension.size() ? lay.link_extension[k] : -1;
       if (c < 0) continue;
-      u = UnitSuffix(d, c, prefix.size());
       l.push_back(fmt::format("{} skip 1 using 1:{} with lines {} title {}", csv, c + 1,
                               LinkStyle(ln.name, colours), Q(ln.name)));
     }
@@ -309,7 +267,7 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
       std::ostringstream b;
       b << "set title " << Q(name + ": axle-frame relative displacement (+ = extension; left dashed)") << "\n";
       b << "set tmargin 3\nset key outside right top\nset xlabel 'time [s]'\n";
-      b << "set ylabel " << Q("displacement [" + u + "]") << "\n";
+      b << "set ylabel " << Q("displacement [" + u.Suffix(OutQty::kDisplacement) + "]") << "\n";
       b << "plot " << Join(l, ", \\\n     ") << "\n";
       out.push_back({name + "_axle_frame", 1000, 620, b.str()});
     }
@@ -321,12 +279,12 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
     std::vector<int> cols;
     std::vector<std::string> loops;
     std::map<std::string, std::size_t> colours;
-    for (const auto& law : v.link_laws()) {
+    for (std::size_t j = 0; j < v.link_laws().size(); ++j) {
+      const auto& law = v.link_laws()[j];
       if (law.kind == LinkLawInstance::Kind::kBumpStop) continue;
       const Link& ln = v.links()[static_cast<std::size_t>(law.link)];
-      const int ce = h.Column("S" + ln.name + "_" + ln.kind + "_in");
-      const int cfr = h.Column("S" + ln.name + "_friction_lbf");
-      if (ce < 0 || cfr < 0) continue;
+      const int ce = lay.link_extension.at(static_cast<std::size_t>(law.link));
+      const int cfr = lay.law_force.at(j);
       cols.push_back(ce);
       cols.push_back(cfr);
       // spring force per displacement unit of the plot: lbf/in, or kN/mm
@@ -407,22 +365,17 @@ Plot SpeedPlot(const StudyModel& m, const std::vector<RunOutcome>& runs, const f
 
 }  // namespace
 
-void WriteDecimatedHistory(const TimeHistory& h, int points, std::ostream& os) {
-  os << Join(h.columns, ",") << "\n";
-  auto row = [&](const std::vector<double>& v) {
-    for (std::size_t c = 0; c < v.size(); ++c) os << (c ? "," : "") << fmt::format("{:.7g}", v[c]);
-    os << "\n";
-  };
+TimeHistory DecimateHistory(const TimeHistory& h, int points) {
+  TimeHistory d;
+  d.channels = h.channels;
+  d.layout = h.layout;
   const int n = h.nrows(), nc = h.ncols();
   const int buckets = std::max(1, points / 2);
   if (n <= points) {
-    std::vector<double> v(static_cast<std::size_t>(nc));
-    for (int r = 0; r < n; ++r) {
-      for (int c = 0; c < nc; ++c) v[static_cast<std::size_t>(c)] = h.at(r, c);
-      row(v);
-    }
-    return;
+    d.data = h.data;
+    return d;
   }
+  d.data.reserve(static_cast<std::size_t>(2 * buckets * nc));
   std::vector<double> a(static_cast<std::size_t>(nc)), b(static_cast<std::size_t>(nc));
   for (int k = 0; k < buckets; ++k) {
     const int r0 = static_cast<int>(static_cast<long long>(n) * k / buckets);
@@ -430,7 +383,8 @@ void WriteDecimatedHistory(const TimeHistory& h, int points, std::ostream& os) {
     if (r1 <= r0) continue;
     for (int c = 0; c < nc; ++c) {
       const auto cu = static_cast<std::size_t>(c);
-      if (c < 2) {  // time and station: the bucket's first and last
+      const OutQty q = h.channels[cu].quantity;
+      if (q == OutQty::kTime || q == OutQty::kStation) {  // the bucket's first and last
         a[cu] = h.at(r0, c);
         b[cu] = h.at(r1 - 1, c);
         continue;
@@ -443,8 +397,18 @@ void WriteDecimatedHistory(const TimeHistory& h, int points, std::ostream& os) {
       a[cu] = h.at(std::min(rmin, rmax), c);
       b[cu] = h.at(std::max(rmin, rmax), c);
     }
-    row(a);
-    row(b);
+    d.data.insert(d.data.end(), a.begin(), a.end());
+    d.data.insert(d.data.end(), b.begin(), b.end());
+  }
+  return d;
+}
+
+void WriteDecimatedHistory(const TimeHistory& h, int points, const OutputUnits& u, std::ostream& os) {
+  const TimeHistory d = DecimateHistory(h, points);
+  os << Join(d.ColumnNames(u), ",") << "\n";
+  for (int r = 0; r < d.nrows(); ++r) {
+    WriteRow(d, r, u, os);
+    os << "\n";
   }
 }
 

@@ -37,10 +37,12 @@ std::future<std::string> StartStudyPlots(const StudyModel& m, const std::vector<
                                          const std::vector<std::string>& plotted, bool png,
                                          const std::filesystem::path& dir);
 
-/// Writes `h` as CSV decimated to about `points` rows: per bucket of rows two rows, the first
-/// at the bucket's first time/station (columns 0 and 1), the second at its last; every other
-/// column gets its bucket minimum and maximum, in the order they occur. Every column's global
-/// extremes survive exactly. Fewer rows than `points`: written as they are.
-void WriteDecimatedHistory(const TimeHistory& h, int points, std::ostream& os);
+/// `h` decimated to about `points` rows: per bucket of rows two rows, the first at the
+/// bucket's first time/station (the channels of time and station), the second at its last;
+/// every other channel gets its bucket minimum and maximum, in the order they occur. Every
+/// channel's global extremes survive exactly. Fewer rows than `points`: `h` as it is.
+TimeHistory DecimateHistory(const TimeHistory& h, int points);
+/// DecimateHistory written as CSV in the output units `u`.
+void WriteDecimatedHistory(const TimeHistory& h, int points, const OutputUnits& u, std::ostream& os);
 
 }  // namespace vbi

@@ -414,7 +414,7 @@ RunOutcome Simulate(const StudyModel& m, const RunSpec& r, bool record, bool met
                                   integrator, e.what()));
   }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (out.history.nrows() > 0) out.history_end = out.history.at(out.history.nrows() - 1, 0);
+  out.history_end = out.history.end_time();
   if (record && metrics) {
     out.metrics = ComputeRunMetrics(c, out.history);
     if (c.responses) out.responses = ComputeResponseMetrics(c, out.history);

@@ -191,10 +191,15 @@ TEST(Channels, AxleOfTyresAndLinks) {
 
 TEST(Channels, SimulatedSignalsInSiWithAxleSumsAndMeans) {
   TimeHistory h;
-  h.columns = {"t_s", "front_station_ft", "W1R_force_lbf", "W1L_force_lbf", "G1_defl_in",
-               "S1R_suspension_in", "S1L_suspension_in", "S34R_suspension_in", "S34L_suspension_in"};
-  h.data = {0, 0, 1000, 2000, -0.1, 0.5, 1.5, 1, 3,
-            1, 10, 1100, 2100, -0.2, 0.6, 1.6, 2, 4};
+  // (a hand-made SI history: the values below are the US numbers times their unit)
+  for (const char* c : {"t", "front_station", "W1R_force", "W1L_force", "G1_defl", "S1R_suspension",
+                        "S1L_suspension", "S34R_suspension", "S34L_suspension"})
+    h.Add(c, OutQty::kNone);
+  h.layout.time = 0;
+  h.layout.front_station = 1;
+  const double f = kLbf, d = kIn;
+  h.data = {0, 0, 1000 * f, 2000 * f, -0.1 * d, 0.5 * d, 1.5 * d, 1 * d, 3 * d,
+            1, 10 * kFt, 1100 * f, 2100 * f, -0.2 * d, 0.6 * d, 1.6 * d, 2 * d, 4 * d};
   const SimulatedSeries s = SimulatedChannels(h, Model(), {"W1", "W1L", "G1", "S1", "S34", "S1R"});
   EXPECT_DOUBLE_EQ(s.front_station[1], 10 * kFt);
   EXPECT_NEAR(s.values[0][1], 3200 * kLbf, 1e-9);
@@ -208,7 +213,7 @@ TEST(Channels, SimulatedSignalsInSiWithAxleSumsAndMeans) {
     SimulatedChannels(h, Model(), {"W2R"});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_HAS(std::string(e.what()), "no column \"W2R_force_lbf\"");
+    EXPECT_HAS(std::string(e.what()), "no channel \"W2R_force\"");
   }
 }
 

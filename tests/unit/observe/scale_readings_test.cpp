@@ -28,9 +28,11 @@ struct OneTyre {
       : v("one tyre", {[] { RigidBody b; b.name = "body"; b.mass = kF * unit::kPoundForce / 9.80665; b.dofs = {BodyDof::kBounce}; return b; }()},
           {}, {[] { Tyre t; t.name = "1L"; t.path = "left"; t.point = {0, 0, 0.5}; t.stiffness = 1e6;
                     t.static_load = kF * unit::kPoundForce; return t; }()}) {
-    h.columns = {"t_s", "front_station_ft", "W1L_force_lbf"};
+    h.layout.time = h.Add("t", OutQty::kTime);
+    h.layout.front_station = h.Add("front_station", OutQty::kStation);
+    h.layout.tyre_force = {h.Add("W1L_force", OutQty::kForce)};
     for (double t = 0; t < 0.2; t += dt)
-      h.data.insert(h.data.end(), {t, (kP - 1 + kV * t) / unit::kFoot, kF});
+      h.data.insert(h.data.end(), {t, kP - 1 + kV * t, kF * unit::kPoundForce});
     c.vehicle = &v;
   }
 };

@@ -1,5 +1,6 @@
 // study_plots_test.cpp — decimated plot data keeps every column's extremes; [report] keys and
 // [[estimate]] entries are read and checked where they are read.
+#include "vbi/core/units.hpp"
 #include "vbi/report/study_plots.hpp"
 
 #include <cmath>
@@ -17,7 +18,8 @@ namespace {
 
 TimeHistory Sine(int rows) {
   TimeHistory h;
-  h.columns = {"t_s", "front_station_ft", "G1_defl_in", "W1R_force_lbf"};
+  h.channels = {{"t", OutQty::kTime}, {"front_station", OutQty::kStation},
+                {"G1_defl", OutQty::kDisplacement}, {"W1R_force", OutQty::kForce}};
   for (int r = 0; r < rows; ++r) {
     const double t = r * 1e-3;
     h.data.insert(h.data.end(), {t, 10 * t, std::sin(97 * t) + (r == 7777 ? 5.0 : 0.0),
@@ -42,25 +44,32 @@ std::vector<std::vector<double>> Rows(const std::string& csv) {
 
 TEST(StudyPlots, DecimationKeepsEveryColumnsExtremesAndAboutThePoints) {
   const TimeHistory h = Sine(14000);
-  std::ostringstream os;
-  WriteDecimatedHistory(h, kPlotPoints, os);
-  const auto rows = Rows(os.str());
-  EXPECT_LE(rows.size(), static_cast<std::size_t>(kPlotPoints));
-  EXPECT_GE(rows.size(), static_cast<std::size_t>(kPlotPoints) - 2);
+  const TimeHistory d = DecimateHistory(h, kPlotPoints);
+  EXPECT_EQ(d.channels, h.channels);
+  EXPECT_LE(d.nrows(), kPlotPoints);
+  EXPECT_GE(d.nrows(), kPlotPoints - 2);
   for (int c = 2; c < 4; ++c) {
     double hmin = 1e300, hmax = -1e300, dmin = 1e300, dmax = -1e300;
     for (int r = 0; r < h.nrows(); ++r) hmin = std::min(hmin, h.at(r, c)), hmax = std::max(hmax, h.at(r, c));
-    for (const auto& r : rows) dmin = std::min(dmin, r[c]), dmax = std::max(dmax, r[c]);
-    EXPECT_NEAR(dmin, hmin, 1e-6) << h.columns[c];
-    EXPECT_NEAR(dmax, hmax, 1e-6) << h.columns[c];
+    for (int r = 0; r < d.nrows(); ++r) dmin = std::min(dmin, d.at(r, c)), dmax = std::max(dmax, d.at(r, c));
+    EXPECT_EQ(dmin, hmin) << h.channels[c].stem;  // exactly: decimation keeps values
+    EXPECT_EQ(dmax, hmax) << h.channels[c].stem;
   }
-  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_GE(rows[i][0], rows[i - 1][0]);  // time in order
+  for (int r = 1; r < d.nrows(); ++r) EXPECT_GE(d.at(r, 0), d.at(r - 1, 0));  // time in order
+  // Written in the output units: the header names them, the values are converted.
+  std::ostringstream os;
+  WriteDecimatedHistory(h, kPlotPoints, OutputUnits(UnitSystem::kUS), os);
+  EXPECT_EQ(os.str().substr(0, os.str().find('\n')), "t_s,front_station_ft,G1_defl_in,W1R_force_lbf");
+  const auto rows = Rows(os.str());
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(d.nrows()));
+  EXPECT_NEAR(rows[5][1], d.at(5, 1) / unit::kFoot, 1e-6 * std::abs(rows[5][1]) + 1e-9);
 }
 
 TEST(StudyPlots, ShortHistoriesAreWrittenWhole) {
   const TimeHistory h = Sine(500);
+  EXPECT_EQ(DecimateHistory(h, kPlotPoints).data, h.data);
   std::ostringstream os;
-  WriteDecimatedHistory(h, kPlotPoints, os);
+  WriteDecimatedHistory(h, kPlotPoints, OutputUnits(UnitSystem::kSI), os);
   EXPECT_EQ(Rows(os.str()).size(), 500u);
 }
 

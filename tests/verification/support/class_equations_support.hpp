@@ -271,9 +271,8 @@ inline void CheckStandsStillOnAFlatRoad(const VehicleModel& v, double flat_tol) 
   double drift = 0;
   for (int i = 0; i < v.ntyres(); ++i) {
     const Tyre& t = v.tyres()[static_cast<std::size_t>(i)];
-    const int col = h.Column("W" + t.name + "_force_lbf");
-    ASSERT_GE(col, 0) << t.name;
-    const double ps = t.static_load / unit::kPoundForce;
+    const int col = h.layout.tyre_force.at(static_cast<std::size_t>(i));
+    const double ps = t.static_load;
     for (int row = 0; row < h.nrows(); ++row) drift = std::max(drift, std::abs(h.at(row, col) / ps - 1));
   }
   EXPECT_LT(drift, flat_tol);
