@@ -8,38 +8,49 @@
 
 namespace vbi {
 
-StaticCrawl::StaticCrawl(const Crossing& c) : c_(c), Ps_(c.vehicle->StaticTyreLoads()) {
-  const Structure& b = *c.bridge;
-  if (b.ndof() == 0 || c.gauge_stations.empty()) return;  // no girder, or nothing to read
+GaugeInfluence::GaugeInfluence(const Structure& b, const std::vector<double>& gauge_stations)
+    : stations_(gauge_stations) {
+  if (b.ndof() == 0 || gauge_stations.empty()) return;  // no girder, or nothing to read
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(b.K());
   if (ldlt.info() != Eigen::Success) throw SolverError("girder stiffness is singular");
   ShapeRow r;
-  for (double xg : c.gauge_stations) {
+  for (double xg : gauge_stations) {
     b.Shape(xg, r);
     Eigen::VectorXd n = Eigen::VectorXd::Zero(b.ndof());
     for (int k = 0; k < r.size(); ++k) n(r.idx(k)) += r.N(k);
-    gauge_influence_.push_back(ldlt.solve(n));
+    influence_.push_back(ldlt.solve(n));
   }
 }
 
+double GaugeInfluence::At(std::size_t g, const ShapeRow& r) const {
+  double infl = 0;
+  for (int k = 0; k < r.size(); ++k) infl += r.N(k) * influence_[g](r.idx(k));
+  return infl;
+}
+
+StaticCrawl::StaticCrawl(const Crossing& c, const GaugeInfluence* influence)
+    : c_(c), influence_(influence), Ps_(c.vehicle->StaticTyreLoads()) {
+  if (!influence_) {
+    own_ = std::make_unique<GaugeInfluence>(*c.bridge, c.gauge_stations);
+    influence_ = own_.get();
+  }
+  VBI_CHECK(influence_->stations() == c.gauge_stations, "static crawl: the influence is of other gauges");
+}
+
 std::vector<double> StaticCrawl::Deflections(double front) const {
-  std::vector<double> out(gauge_influence_.size(), 0.0);
+  std::vector<double> out(influence_->size(), 0.0);
   ShapeRow r;
   const double L = c_.bridge->length();
   for (int i = 0; i < c_.vehicle->ntyres(); ++i) {
     const double x = front - c_.vehicle->tyres()[static_cast<std::size_t>(i)].point.x - c_.bridge_start;
     if (!(x > 0 && x < L)) continue;
     c_.bridge->Shape(x, r);
-    for (std::size_t g = 0; g < out.size(); ++g) {
-      double infl = 0;
-      for (int k = 0; k < r.size(); ++k) infl += r.N(k) * gauge_influence_[g](r.idx(k));
-      out[g] += c_.load_fraction * Ps_(i) * infl;
-    }
+    for (std::size_t g = 0; g < out.size(); ++g) out[g] += c_.load_fraction * Ps_(i) * influence_->At(g, r);
   }
   return out;
 }
 
-RunMetrics ComputeRunMetrics(const Crossing& c, const TimeHistory& h) {
+RunMetrics ComputeRunMetrics(const Crossing& c, const TimeHistory& h, const GaugeInfluence* influence) {
   RunMetrics m;
   const int nt = c.vehicle->ntyres(), ng = static_cast<int>(c.gauge_names.size());
   const int nl = static_cast<int>(c.vehicle->links().size());
@@ -54,7 +65,7 @@ RunMetrics ComputeRunMetrics(const Crossing& c, const TimeHistory& h) {
   m.gauge_peak.assign(static_cast<std::size_t>(ng), 0.0);
   m.gauge_static.assign(static_cast<std::size_t>(ng), 0.0);
   m.gauge_daf.assign(static_cast<std::size_t>(ng), NAN);
-  StaticCrawl crawl(c);
+  StaticCrawl crawl(c, influence);
   const double L = c.bridge->length();
   for (int r = 0; r < h.nrows(); ++r) {
     const double front = h.at(r, lay.front_station);

@@ -4,6 +4,7 @@
 // static axle loads moved slowly over the girder), and peak axle–frame displacement.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -28,19 +29,40 @@ struct RunMetrics {
   std::vector<double> gauge_daf;      ///< per gauge: dynamic amplification peak/static [-]
 };
 
-/// Computes the metrics of a time history recorded by CrossingRecorder for crossing `c`.
-RunMetrics ComputeRunMetrics(const Crossing& c, const TimeHistory& h);
+/// Static influence of the girder at its gauges: per gauge K⁻¹ N_gᵀ (Maxwell: the deflection
+/// at the gauge per unit load at any coordinate). One factorisation of K, computed once per
+/// model (StudyModel::gauge_influence) and shared by every run's metrics and plots.
+class GaugeInfluence {
+ public:
+  GaugeInfluence(const Structure& bridge, const std::vector<double>& gauge_stations);
+  const std::vector<double>& stations() const { return stations_; }
+  /// Deflection at gauge g [m] per newton at the girder point whose shape row is `r`.
+  double At(std::size_t g, const ShapeRow& r) const;
+  std::size_t size() const { return influence_.size(); }
+
+ private:
+  std::vector<double> stations_;
+  std::vector<Eigen::VectorXd> influence_;
+};
+
+/// Computes the metrics of a time history recorded by CrossingRecorder for crossing `c`;
+/// `influence` (of c's bridge at c's gauges) is computed here when not given.
+RunMetrics ComputeRunMetrics(const Crossing& c, const TimeHistory& h,
+                             const GaugeInfluence* influence = nullptr);
 
 /// Static-crawl deflection at each gauge [m] for the first axle at station `front` (the static
 /// tyre loads, times the girder load fraction, on the deck).
 class StaticCrawl {
  public:
-  explicit StaticCrawl(const Crossing& c);
+  /// `influence` must be of c's bridge at c's gauge stations (it is computed when null) and
+  /// outlive the crawl.
+  explicit StaticCrawl(const Crossing& c, const GaugeInfluence* influence = nullptr);
   std::vector<double> Deflections(double front) const;
 
  private:
   const Crossing& c_;
-  std::vector<Eigen::VectorXd> gauge_influence_;  // K⁻¹ N_gᵀ (Maxwell: deflection at g per load)
+  std::unique_ptr<GaugeInfluence> own_;
+  const GaugeInfluence* influence_ = nullptr;
   Eigen::VectorXd Ps_;
 };
 

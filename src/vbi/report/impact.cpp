@@ -2,19 +2,18 @@
 #include "vbi/report/impact.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <random>
 #include <set>
-#include <thread>
 
 #include <fmt/format.h>
 
 #include "vbi/core/config.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/parallel.hpp"
 #include "vbi/core/overlay.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
@@ -162,78 +161,60 @@ ImpactResult RunImpact(const ImpactOptions& o, const fs::path& experiment_file,
   struct Val { std::string response, location; double value; double x; };
   std::vector<std::vector<std::vector<Val>>> values(static_cast<std::size_t>(ns));
   std::vector<double> supports;
-  std::atomic<int> next{0}, done{0};
+  int done = 0;
   std::mutex mu;
-  std::exception_ptr error;
   std::string vehicle_name;
-  auto work = [&] {
-    for (;;) {
-      const int s = next++;
-      if (s >= ns) return;
-      try {
-        ModelOverlay ov;
-        for (int k = 0; k < nc; ++k) {
-          ov.Set(fmt::format("experiment.profile[{}].feature[0].seed", k),
-                 std::to_string(Mix(Mix(o.seed) ^ Mix(static_cast<unsigned long long>(s) * 64 + k)) % 2147483647ull),
-                 "vbi impact");
-          ov.Set(fmt::format("experiment.profile[{}].feature[0].track", k), fmt::format("{:.6g} m", track),
-                 "vbi impact");
-        }
-        std::mt19937_64 rng(Mix(o.seed * 0x100000001B3ull + static_cast<unsigned long long>(s)));
-        std::normal_distribution<double> z(0.0, 1.0);
-        for (const Param& p : params) {
-          const double f = 1.0 + o.cov * std::clamp(z(rng), -2.5, 2.5);
-          ov.Set(p.key, fmt::format("{:.10g} {}", p.value * f, p.unit), "vbi impact");
-        }
-        const StudyModel m = LoadStudy(experiment_file, {}, ov);
-        auto& out = values[static_cast<std::size_t>(s)];
-        out.resize(static_cast<std::size_t>(nc * nv));
-        for (const RunSpec& r : m.experiment.runs) {
-          const RunOutcome ro = RunOne(m, r);
-          int c = 0, v = 0;
-          for (int k = 0; k < nc; ++k)
-            if (r.profile == "iso_" + o.classes[static_cast<std::size_t>(k)]) c = k;
-          for (int k = 0; k < nv; ++k)
-            if (std::abs(r.speed - speeds[static_cast<std::size_t>(k)]) < 1e-9 * r.speed) v = k;
-          auto& cell = out[static_cast<std::size_t>(c * nv + v)];
-          cell.push_back({"deck_impact", "deck", ro.metrics.peak_deck_force_ratio - 1, NAN});
-          std::map<std::string, double> xs;
-          for (const auto& sec : m.responses->sections()) xs[sec.name] = sec.station;
-          for (const auto& g : m.bridge_spec.gauges) xs[g.name] = g.station;
-          for (const auto& nm : m.responses->support_names()) {
-            const std::size_t k = static_cast<std::size_t>(&nm - &m.responses->support_names()[0]);
-            xs[nm] = m.responses->support_stations()[k];
-          }
-          for (const auto& p : ro.responses.peaks) {
-            if (p.response == "acceleration") continue;
-            std::string base_loc = p.location.substr(0, p.location.find(' '));
-            cell.push_back({p.response, p.location, p.daf - 1, xs.count(base_loc) ? xs[base_loc] : NAN});
-          }
-        }
-        std::lock_guard<std::mutex> lock(mu);
-        if (supports.empty()) {
-          const RunOutcome& any = RunOne(m, m.experiment.runs.front());
-          for (const auto& rs : kGirder)
-            if (const ResponsePeak* g = any.responses.GoverningStatic(rs)) res.governing[rs] = g->location;
-          supports = m.responses->support_stations();
-          vehicle_name = m.vehicle->name();
-        }
-        ++done;
-        if (progress) progress(done, ns);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-        next = ns;
+  ParallelFor(ns, o.threads, [&](int s) {
+    ModelOverlay ov;
+    for (int k = 0; k < nc; ++k) {
+      ov.Set(fmt::format("experiment.profile[{}].feature[0].seed", k),
+             std::to_string(Mix(Mix(o.seed) ^ Mix(static_cast<unsigned long long>(s) * 64 + k)) % 2147483647ull),
+             "vbi impact");
+      ov.Set(fmt::format("experiment.profile[{}].feature[0].track", k), fmt::format("{:.6g} m", track),
+             "vbi impact");
+    }
+    std::mt19937_64 rng(Mix(o.seed * 0x100000001B3ull + static_cast<unsigned long long>(s)));
+    std::normal_distribution<double> z(0.0, 1.0);
+    for (const Param& p : params) {
+      const double f = 1.0 + o.cov * std::clamp(z(rng), -2.5, 2.5);
+      ov.Set(p.key, fmt::format("{:.10g} {}", p.value * f, p.unit), "vbi impact");
+    }
+    const StudyModel m = LoadStudy(experiment_file, {}, ov);
+    auto& out = values[static_cast<std::size_t>(s)];
+    out.resize(static_cast<std::size_t>(nc * nv));
+    for (const RunSpec& r : m.experiment.runs) {
+      const RunOutcome ro = RunOne(m, r);
+      int c = 0, v = 0;
+      for (int k = 0; k < nc; ++k)
+        if (r.profile == "iso_" + o.classes[static_cast<std::size_t>(k)]) c = k;
+      for (int k = 0; k < nv; ++k)
+        if (std::abs(r.speed - speeds[static_cast<std::size_t>(k)]) < 1e-9 * r.speed) v = k;
+      auto& cell = out[static_cast<std::size_t>(c * nv + v)];
+      cell.push_back({"deck_impact", "deck", ro.metrics.peak_deck_force_ratio - 1, NAN});
+      std::map<std::string, double> xs;
+      for (const auto& sec : m.responses->sections()) xs[sec.name] = sec.station;
+      for (const auto& g : m.bridge_spec.gauges) xs[g.name] = g.station;
+      for (const auto& nm : m.responses->support_names()) {
+        const std::size_t k = static_cast<std::size_t>(&nm - &m.responses->support_names()[0]);
+        xs[nm] = m.responses->support_stations()[k];
+      }
+      for (const auto& p : ro.responses.peaks) {
+        if (p.response == "acceleration") continue;
+        std::string base_loc = p.location.substr(0, p.location.find(' '));
+        cell.push_back({p.response, p.location, p.daf - 1, xs.count(base_loc) ? xs[base_loc] : NAN});
       }
     }
-  };
-  int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, ns);
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (auto& th : pool) th.join();
-  if (error) std::rethrow_exception(error);
+    std::lock_guard<std::mutex> lock(mu);
+    if (supports.empty()) {
+      const RunOutcome& any = RunOne(m, m.experiment.runs.front());
+      for (const auto& rs : kGirder)
+        if (const ResponsePeak* g = any.responses.GoverningStatic(rs)) res.governing[rs] = g->location;
+      supports = m.responses->support_stations();
+      vehicle_name = m.vehicle->name();
+    }
+    ++done;
+    if (progress) progress(done, ns);
+  });
   res.vehicle_name = vehicle_name;
 
   // Statistics per (class, speed, response, location), in the order of the first sample.

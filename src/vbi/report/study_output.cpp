@@ -1,13 +1,11 @@
 #include "vbi/report/study_output.hpp"
 
-#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <future>
 #include <map>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include <fnmatch.h>
 
@@ -18,6 +16,7 @@
 #include "vbi/core/error.hpp"
 #include "vbi/core/estimates.hpp"
 #include "vbi/core/output_units.hpp"
+#include "vbi/core/parallel.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
 #include "vbi/report/approach_bump.hpp"
@@ -392,14 +391,9 @@ void WriteStudy(const StudyModel& m, const std::vector<RunOutcome>& runs, Output
         left.push_back(&r);
         files.push_back(out.Open("runs/" + r.spec.name + ".csv"));
       }
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-      for (std::size_t i; (i = next++) < left.size();) WriteTimeHistory(left[i]->history, u, files[i]);
-    };
-    std::vector<std::thread> pool;
-    for (unsigned k = 1; k < std::max(1u, std::thread::hardware_concurrency()); ++k) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    ParallelFor(static_cast<int>(left.size()), 0, [&](int i) {
+      WriteTimeHistory(left[static_cast<std::size_t>(i)]->history, u, files[static_cast<std::size_t>(i)]);
+    });
   }
 
   // Girder responses (responses.csv, DAF vs speed) and the approach-bump answer.

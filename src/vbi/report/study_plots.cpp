@@ -129,7 +129,7 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
   std::vector<std::vector<double>> crawl;  // per row, per gauge [m]
   if (ng > 0 && m.experiment.has_bridge() && cf >= 0) {
     const Crossing c = MakeCrossing(m, r.spec);
-    const StaticCrawl sc(c);
+    const StaticCrawl sc(c, m.gauge_influence.get());
     for (int row = 0; row < d.nrows(); ++row) crawl.push_back(sc.Deflections(d.at(row, cf)));
   }
   {

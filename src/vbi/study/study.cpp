@@ -3,7 +3,6 @@
 #include <fnmatch.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -11,7 +10,6 @@
 #include <map>
 #include <mutex>
 #include <set>
-#include <thread>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -21,6 +19,7 @@
 #include "vbi/bridge/rigid_ground.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/output_units.hpp"
+#include "vbi/core/parallel.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/integrate/cvode_crossing.hpp"
 #include "vbi/vehicle/vehicle_file.hpp"
@@ -266,6 +265,9 @@ StudyModel LoadStudy(const std::filesystem::path& file, const StudyOverrides& o,
       if (secs.empty()) secs = DefaultSections(m.bridge_spec.support_stations());
       m.responses = std::make_unique<GirderResponses>(*m.bridge, secs);
     }
+    std::vector<double> gauge_stations;
+    for (const auto& g : m.bridge_spec.gauges) gauge_stations.push_back(g.station);
+    m.gauge_influence = std::make_unique<GaugeInfluence>(*m.bridge, gauge_stations);
   } else {
     m.bridge_spec.name = "none";
     m.bridge = std::make_unique<RigidGround>();
@@ -416,7 +418,7 @@ RunOutcome Simulate(const StudyModel& m, const RunSpec& r, bool record, bool met
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.history_end = out.history.end_time();
   if (record && metrics) {
-    out.metrics = ComputeRunMetrics(c, out.history);
+    out.metrics = ComputeRunMetrics(c, out.history, m.gauge_influence.get());
     if (c.responses) out.responses = ComputeResponseMetrics(c, out.history);
     out.scales = ReadScales(c, out.history, m.experiment.scales, m.experiment.tyre_envelope);
   }
@@ -435,37 +437,16 @@ std::vector<RunOutcome> RunStudy(const StudyModel& m, int threads,
                                  const std::function<void(RunOutcome&)>& finish) {
   const int n = static_cast<int>(m.experiment.runs.size());
   std::vector<RunOutcome> out(static_cast<std::size_t>(n));
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min(threads, std::max(n, 1));
-  std::atomic<int> next{0};
   int done = 0;
   std::mutex mu;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (;;) {
-      const int i = next++;
-      if (i >= n) return;
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        if (error) return;
-      }
-      try {
-        RunOutcome r = RunOne(m, m.experiment.runs[static_cast<std::size_t>(i)]);
-        if (finish) finish(r);
-        std::lock_guard<std::mutex> lock(mu);
-        out[static_cast<std::size_t>(i)] = std::move(r);
-        ++done;
-        if (progress) progress(done, n, out[static_cast<std::size_t>(i)]);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  ParallelFor(n, threads, [&](int i) {
+    RunOutcome r = RunOne(m, m.experiment.runs[static_cast<std::size_t>(i)]);
+    if (finish) finish(r);
+    std::lock_guard<std::mutex> lock(mu);
+    out[static_cast<std::size_t>(i)] = std::move(r);
+    ++done;
+    if (progress) progress(done, n, out[static_cast<std::size_t>(i)]);
+  });
   return out;
 }
 

@@ -53,6 +53,9 @@ struct StudyModel {
   /// Section-force recovery at the bridge file's sections (default: supports and midspans);
   /// null without a girder.
   std::unique_ptr<GirderResponses> responses;
+  /// Static influence of the girder at the bridge file's gauges (the static crawl of every
+  /// run's metrics and plots); null without a bridge.
+  std::unique_ptr<GaugeInfluence> gauge_influence;
   /// The overlay applied to the files, the solver overrides (--dt, --integrator,
   /// --bridge-form) included as entries.
   ModelOverlay overlay;
