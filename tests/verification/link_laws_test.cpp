@@ -37,7 +37,7 @@ constexpr double kCt = 12e3;       // tyre damper [N·s/m]: 30 % of critical for
 constexpr double kSpeed = 10.0;    // [m/s]
 constexpr double kDt = 1e-4;       // [s]
 
-VehicleModel Oscillator(const LinkFriction& fr, const BumpStop& stop, double m = kM,
+VehicleModel Oscillator(std::vector<std::shared_ptr<const LinkLaw>> laws, double m = kM,
                         double mu = kMu, double kt = kKt, double ct = kCt,
                         WheelNonuniformity nu = {}) {
   RigidBody body, wheel;
@@ -53,8 +53,7 @@ VehicleModel Oscillator(const LinkFriction& fr, const BumpStop& stop, double m =
   s.a = {0, 0.0, 0.0};
   s.b = {1, 0.0, 0.0};
   s.stiffness = kK;
-  s.friction = fr;
-  s.bump_stop = stop;
+  s.laws = std::move(laws);
   Tyre t;
   t.name = "1";
   t.path = "right";
@@ -168,7 +167,7 @@ constexpr double kDecayTol = 1e-3;
 constexpr double kOmega = 7.0710678118654755;  // √(k/m) [rad/s]
 TEST(CoulombFriction, FreeDecayFallsBy4FOverKPerCycleAndSticksInsideFOverK) {
   const double h = 0.02, Fc = 20.0, f = Fc / kK;
-  const VehicleModel v = Oscillator({LinkFriction::Kind::kCoulomb, Fc, 0.0}, {});
+  const VehicleModel v = Oscillator({MakeCoulombFriction(Fc)});
   const Road road(Ramp(h));
   const Trace tr = RunTrace(v, road, 6.0);
   const std::size_t n1 = IndexAt(tr, AfterRamp(h));
@@ -196,7 +195,7 @@ TEST(CoulombFriction, FreeDecayFallsBy4FOverKPerCycleAndSticksInsideFOverK) {
 // regularised law has no true stick), so the last swings are not compared.
 TEST(CoulombFriction, CvodeRegularisedLawErrorAgainstTheExactLaw) {
   const double h = 0.02, Fc = 20.0, f = Fc / kK;
-  const VehicleModel v = Oscillator({LinkFriction::Kind::kCoulomb, Fc, 0.0}, {});
+  const VehicleModel v = Oscillator({MakeCoulombFriction(Fc)});
   const Road road(Ramp(h));
   const RigidGround ground;
   const Crossing c = test::BaseCrossing(v, ground, road.left, road.right, kSpeed, 1e9, 3.0);
@@ -235,7 +234,7 @@ TEST(CoulombFriction, HarmonicMotionDissipatesFourFAPerCycle) {
     f.z.push_back(s < 1.0 ? 0.0 : Z * std::sin(2 * M_PI * (s - 1.0) / lambda));
   }
   const Road road(ProfileSpec{"sine", "a sinusoidal road", {f}});
-  const VehicleModel v = Oscillator({LinkFriction::Kind::kCoulomb, Fc, 0.0}, {});
+  const VehicleModel v = Oscillator({MakeCoulombFriction(Fc)});
   const RigidGround ground;
   const Crossing c = test::BaseCrossing(v, ground, road.left, road.right, kSpeed, 1e9, 4.5);
   NewmarkOptions o;
@@ -273,7 +272,7 @@ TEST(CoulombFriction, SticksBelowTheFrictionForceAndSlipsBeyond) {
   f.length = ramp;
   f.height = h;
   const Road road(ProfileSpec{"ramp", "a slow ramp", {f}});
-  const VehicleModel v = Oscillator({LinkFriction::Kind::kCoulomb, Fc, 0.0}, {}, 1e6, 10.0, kt, 0.0);
+  const VehicleModel v = Oscillator({MakeCoulombFriction(Fc)}, 1e6, 10.0, kt, 0.0);
   const RigidGround ground;
   const Crossing c = test::BaseCrossing(v, ground, road.left, road.right, kSpeed, 1e9, 2.0);
   NewmarkOptions o;
@@ -334,7 +333,7 @@ TEST(LeafSpring, EnergyPerCycleMatchesTheLoopArea) {
     f.z.push_back(s < 1.0 ? 0.0 : Z * std::sin(2 * M_PI * (s - 1.0) / lambda));
   }
   const Road road(ProfileSpec{"sine", "a sinusoidal road", {f}});
-  const VehicleModel v = Oscillator({LinkFriction::Kind::kLeaf, Fc, beta}, {});
+  const VehicleModel v = Oscillator({MakeLeafFriction(Fc, beta)});
   const RigidGround ground;
   const Crossing c = test::BaseCrossing(v, ground, road.left, road.right, kSpeed, 1e9, 4.5);
   NewmarkOptions o;
@@ -360,7 +359,7 @@ TEST(LeafSpring, EnergyPerCycleMatchesTheLoopArea) {
 // Newmark (exact branch, Newton) and CVODE (the same law as an ODE state) on a leaf decay.
 TEST(LeafSpring, NewmarkAndCvodeAgreeOnAFreeDecay) {
   const double h = 0.02;
-  const VehicleModel v = Oscillator({LinkFriction::Kind::kLeaf, 40.0, 0.002}, {});
+  const VehicleModel v = Oscillator({MakeLeafFriction(40.0, 0.002)});
   const Road road(Ramp(h));
   const Trace nm = RunTrace(v, road, 1.5);
   const RigidGround ground;
@@ -389,7 +388,7 @@ TEST(LeafSpring, NewmarkAndCvodeAgreeOnAFreeDecay) {
 // ½ k e² + ½ k_b (e + c_j)² = E, and the stop's peak force k_b (|e_min| − c_j).
 TEST(BumpStop, TurningPointsAndStopForceMatchThePiecewiseLinearSolution) {
   const double h = 0.02, cj = 0.004, cr = 0.1, kb = 200e3;
-  const VehicleModel v = Oscillator({}, {true, cj, cr, kb});
+  const VehicleModel v = Oscillator({MakeBumpStop(cj, cr, kb)});
   const Road road(Ramp(h));
   const RigidGround ground;
   const Crossing c = test::BaseCrossing(v, ground, road.left, road.right, kSpeed, 1e9, 2.0);
@@ -431,7 +430,7 @@ TEST(BumpStop, TurningPointsAndStopForceMatchThePiecewiseLinearSolution) {
 // (closed form of the linear vehicle). The force's DFT over whole periods must peak there.
 TEST(WheelNonuniformity, TyreForceSpectrumPeaksAtTheRevolutionFrequency) {
   const double A = 300.0, R = 0.5;  // revolution 3.18 Hz at 10 m/s
-  const VehicleModel v = Oscillator({}, {}, kM, 40.0, 1e6, 500.0, {A, R, 0.3});
+  const VehicleModel v = Oscillator({}, kM, 40.0, 1e6, 500.0, {A, R, 0.3});
   const test::FlatRoad road;
   const RigidGround ground;
   const double f_rev = kSpeed / (2 * M_PI * R), T = 1 / f_rev;

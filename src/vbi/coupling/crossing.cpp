@@ -95,14 +95,9 @@ CrossingRecorder::CrossingRecorder(const Crossing& c) : c_(c) {
   // Nonlinear link laws: force (+ = pulls the link together) and state; non-uniform wheels.
   for (const auto& law : c.vehicle->link_laws()) {
     const std::string& ln = c.vehicle->links()[static_cast<std::size_t>(law.link)].name;
-    if (law.kind == LinkLawInstance::Kind::kBumpStop) {
-      lay.law_force.push_back(h_.Add("S" + ln + "_bumpstop", OutQty::kForce));
-      lay.law_state.push_back(-1);
-    } else {
-      lay.law_force.push_back(h_.Add("S" + ln + "_friction", OutQty::kForce));
-      // coulomb: 0 stick, ±1 slip direction; leaf: ±1 branch
-      lay.law_state.push_back(h_.Add("S" + ln + "_slip", OutQty::kNone));
-    }
+    lay.law_force.push_back(h_.Add("S" + ln + "_" + std::string(law.law->channel()), OutQty::kForce));
+    // coulomb: 0 stick, ±1 slip direction; leaf: ±1 branch; a bump stop has none
+    lay.law_state.push_back(law.law->has_state() ? h_.Add("S" + ln + "_slip", OutQty::kNone) : -1);
   }
   for (const auto& t : c.vehicle->tyres())
     lay.wheel_nonuniformity.push_back(
@@ -175,7 +170,7 @@ void CrossingRecorder::Record(double t, const Eigen::VectorXd& P, const Eigen::V
   for (std::size_t j = 0; j < laws.size(); ++j) {
     const auto jj = static_cast<Eigen::Index>(j);
     d.push_back(law_forces(jj));
-    if (laws[j].kind != LinkLawInstance::Kind::kBumpStop) d.push_back(law_states(jj));
+    if (laws[j].law->has_state()) d.push_back(law_states(jj));
   }
   const auto& tyres = c_.vehicle->tyres();
   for (std::size_t i = 0; i < tyres.size(); ++i)

@@ -28,11 +28,13 @@ class CrossingOde : public OdeSystem {
     fb_.resize(nb_);
     F_ = state_ = Eigen::VectorXd::Zero(nf_);
     Fnu_ = Eigen::VectorXd::Zero(nt_);
-    for (const auto& law : veh_.link_laws())
-      if (law.kind == LinkLawInstance::Kind::kLeaf) ++nleaf_;
+    for (const auto& law : veh_.link_laws()) {
+      law_state0_.push_back(nlaw_states_);  // the law's states in x, after [u, w, u̇, ẇ]
+      nlaw_states_ += law.law->ode_states();
+    }
   }
-  /// x = [u, w, u̇, ẇ, h]: h the hysteretic forces of the leaf laws.
-  int size() const override { return 2 * (nv_ + nb_) + nleaf_; }
+  /// x = [u, w, u̇, ẇ, h]: h the laws' own states (the leaf laws' hysteretic forces).
+  int size() const override { return 2 * (nv_ + nb_) + nlaw_states_; }
 
   void Rhs(double t, const Eigen::VectorXd& x, Eigen::VectorXd& xdot) override {
     const auto u = x.segment(0, nv_);
@@ -97,39 +99,21 @@ class CrossingOde : public OdeSystem {
     }
   }
 
-  /// Link-law forces at state x (and, when xdot is given, the rates of the leaf states).
-  /// Coulomb friction is regularised here: F_c·tanh(ė/v_ε).
+  /// Link-law forces at state x (and, when xdot is given, the rates of the laws' states).
+  /// Set-valued laws are regularised here (Coulomb: F_c·tanh(ė/v_ε); LinkLaw::OdeForce).
   void LawForces(const Eigen::VectorXd& x, Eigen::VectorXd& F, Eigen::VectorXd* xdot) {
     const auto u = x.segment(0, nv_);
     const auto v = x.segment(nv_ + nb_, nv_);
     const int h0 = 2 * (nv_ + nb_);
-    int leaf = 0;
     for (int j = 0; j < nf_; ++j) {
-      const auto& law = veh_.link_laws()[static_cast<std::size_t>(j)];
-      const Link& link = veh_.links()[static_cast<std::size_t>(law.link)];
+      const auto ju = static_cast<std::size_t>(j);
+      const LinkLawInstance& law = veh_.link_laws()[ju];
       const double e = veh_.LinkRows().row(law.link).dot(u);
       const double edot = veh_.LinkRows().row(law.link).dot(v);
-      switch (law.kind) {
-        case LinkLawInstance::Kind::kCoulomb:
-          F(j) = law::CoulombRegularised(link.friction.force, edot, v_eps_);
-          state_(j) = std::abs(edot) < v_eps_ ? 0.0 : (edot > 0 ? 1.0 : -1.0);
-          break;
-        case LinkLawInstance::Kind::kLeaf: {
-          const double h = x(h0 + leaf);
-          F(j) = h;
-          state_(j) = edot >= 0 ? 1.0 : -1.0;
-          if (xdot)
-            (*xdot)(h0 + leaf) = law::LeafRate(link.friction.force, link.friction.rate_length, h, edot);
-          ++leaf;
-          break;
-        }
-        case LinkLawInstance::Kind::kBumpStop: {
-          int side = 0;
-          F(j) = law::BumpStopForce(link.bump_stop, e, nullptr, &side);
-          state_(j) = side;
-          break;
-        }
-      }
+      const int k = h0 + law_state0_[ju];
+      double state = 0;
+      F(j) = law.law->OdeForce(e, edot, x.data() + k, xdot ? xdot->data() + k : nullptr, v_eps_, &state);
+      state_(j) = state;
     }
   }
   const Eigen::VectorXd& Ps() const { return Ps_; }
@@ -143,7 +127,8 @@ class CrossingOde : public OdeSystem {
   const Crossing& c_;
   const VehicleModel& veh_;
   const Structure& br_;
-  int nv_, nb_, nt_, nf_, nleaf_ = 0;
+  int nv_, nb_, nt_, nf_, nlaw_states_ = 0;
+  std::vector<int> law_state0_;  // per law: its first state after [u, w, u̇, ẇ]
   Eigen::VectorXd Ps_, P_, fv_, fb_, F_, state_, Fnu_;
   double v_eps_;
   std::vector<ShapeRow> rows_;

@@ -9,23 +9,11 @@
 #include "vbi/integrate/small_solve.hpp"
 
 namespace vbi {
-namespace {
-using Kind = LinkLawInstance::Kind;
-// Consistency tolerances of the active set: a sticking link may carry F_c within a relative
-// 1e-9 (round-off of the solve), a slipping one may reverse by 1e-9 m/s before it sticks;
-// a leaf force is on its branch within 1e-7 of F_c (Newton converges quadratically: the
-// second solve of a step is typically there, the 1e-7 F_c left is < 1e-4 lbf).
-constexpr double kForceRelTol = 1e-9;
-constexpr double kLeafRelTol = 1e-7;
-constexpr double kVelocityTol = 1e-9;  // [m/s]
-}  // namespace
-
 LinkLawStep::LinkLawStep(const VehicleModel& v, const Eigen::MatrixXd& Kinv_v,
                          const Eigen::MatrixXd& Gv, const Eigen::VectorXd& Ps, double a1)
     : v_(v), nf_(static_cast<int>(v.link_laws().size())), nt_(v.ntyres()), a1_(a1) {
-  F_ = state_ = e_ = h_prev_ = e_prev_ = Eigen::VectorXd::Zero(nf_);
-  dir_ = Eigen::VectorXd::Ones(nf_);
-  mode_.assign(static_cast<std::size_t>(nf_), 0);
+  F_ = state_ = e_ = Eigen::VectorXd::Zero(nf_);
+  mem_.assign(static_cast<std::size_t>(nf_), LawMemory{});
   if (nf_ == 0) return;
   Ls_.resize(nf_, v.ndof());
   for (int j = 0; j < nf_; ++j) Ls_.row(j) = v.LinkRows().row(v.link_laws()[static_cast<std::size_t>(j)].link);
@@ -93,47 +81,24 @@ void LinkLawStep::LawRows(Eigen::MatrixXd& M, Eigen::VectorXd& rhs, std::vector<
   for (int j = 0; j < nf_; ++j) {
     const int r = r0 + j;
     known[static_cast<std::size_t>(r)] = 0;
-    const auto& law = v_.link_laws()[static_cast<std::size_t>(j)];
-    const Link& link = v_.links()[static_cast<std::size_t>(law.link)];
-    const int mode = mode_[static_cast<std::size_t>(j)];
-    auto row_of_extension = [&](double g) {  // row of F_j − g·e
-      if (Ep) M.block(r, 0, 1, nt_) = -g * Ep->row(j);
-      M.block(r, c0, 1, nf_) = g * EF.row(j);
-      M(r, c0 + j) += 1.0;
-    };
-    auto fixed = [&](double F) {  // a force the state decides: a known unknown
-      M(r, c0 + j) = 1.0;
-      rhs(r) = F;
-      known[static_cast<std::size_t>(r)] = 1;
-    };
-    switch (law.kind) {
-      case Kind::kCoulomb:
-        if (mode == 0) {  // stick: ė = a1 e − ce = 0, i.e. e = ce/a1
-          if (Ep) M.block(r, 0, 1, nt_) = Ep->row(j);
-          M.block(r, c0, 1, nf_) = -EF.row(j);
-          rhs(r) = ce_(j) / a1_ - ebase(j);
-        } else {
-          fixed(mode * link.friction.force);
-        }
+    const LinkLaw& law = *v_.link_laws()[static_cast<std::size_t>(j)].law;
+    const LawStepRow row = law.StepRow(mem_[static_cast<std::size_t>(j)], estar(j));
+    switch (row.type) {
+      case LawStepRow::Type::kStick:  // ė = a1 e − ce = 0, i.e. e = ce/a1
+        if (Ep) M.block(r, 0, 1, nt_) = Ep->row(j);
+        M.block(r, c0, 1, nf_) = -EF.row(j);
+        rhs(r) = ce_(j) / a1_ - ebase(j);
         break;
-      case Kind::kLeaf: {
-        double g1 = 0;
-        const double g0 = law::LeafForce(link.friction.force, link.friction.rate_length,
-                                         h_prev_(j), e_prev_(j), estar(j), dir_(j), &g1);
-        row_of_extension(g1);
-        rhs(r) = g0 - g1 * estar(j) + g1 * ebase(j);
+      case LawStepRow::Type::kFixed:  // a force the state decides: a known unknown
+        M(r, c0 + j) = 1.0;
+        rhs(r) = row.value;
+        known[static_cast<std::size_t>(r)] = 1;
         break;
-      }
-      case Kind::kBumpStop:
-        if (mode == 0) {
-          fixed(0.0);
-        } else {
-          const double kb = link.bump_stop.stiffness;
-          row_of_extension(kb);
-          const double clear = mode > 0 ? -link.bump_stop.rebound_clearance
-                                        : link.bump_stop.jounce_clearance;
-          rhs(r) = kb * clear + kb * ebase(j);
-        }
+      case LawStepRow::Type::kLinear:  // F − slope·e = value
+        if (Ep) M.block(r, 0, 1, nt_) = -row.slope * Ep->row(j);
+        M.block(r, c0, 1, nf_) = row.slope * EF.row(j);
+        M(r, c0 + j) += 1.0;
+        rhs(r) = row.value + row.slope * ebase(j);
         break;
     }
   }
@@ -142,44 +107,10 @@ void LinkLawStep::LawRows(Eigen::MatrixXd& M, Eigen::VectorXd& rhs, std::vector<
 bool LinkLawStep::UpdateLawStates(Eigen::VectorXd& estar) {
   bool changed = false;
   for (int j = 0; j < nf_; ++j) {
-    const auto& law = v_.link_laws()[static_cast<std::size_t>(j)];
-    const Link& link = v_.links()[static_cast<std::size_t>(law.link)];
-    int& mode = mode_[static_cast<std::size_t>(j)];
-    switch (law.kind) {
-      case Kind::kCoulomb: {
-        const double Fc = link.friction.force;
-        const double edot = a1_ * e_(j) - ce_(j);
-        if (mode == 0 && std::abs(F_(j)) > Fc * (1 + kForceRelTol)) {
-          mode = F_(j) > 0 ? 1 : -1;
-          changed = true;
-        } else if (mode != 0 && mode * edot < -kVelocityTol) {
-          mode = 0;
-          changed = true;
-        }
-        state_(j) = mode;
-        break;
-      }
-      case Kind::kLeaf: {
-        const double de = e_(j) - e_prev_(j);
-        if (de != 0) dir_(j) = de > 0 ? 1.0 : -1.0;
-        const double g = law::LeafForce(link.friction.force, link.friction.rate_length,
-                                        h_prev_(j), e_prev_(j), e_(j), dir_(j));
-        if (std::abs(g - F_(j)) > kLeafRelTol * link.friction.force) changed = true;
-        estar(j) = e_(j);
-        state_(j) = dir_(j);
-        break;
-      }
-      case Kind::kBumpStop: {
-        int side = 0;
-        law::BumpStopForce(link.bump_stop, e_(j), nullptr, &side);
-        if (side != mode) {
-          mode = side;
-          changed = true;
-        }
-        state_(j) = mode;
-        break;
-      }
-    }
+    const auto ju = static_cast<std::size_t>(j);
+    const double edot = a1_ * e_(j) - ce_(j);
+    changed |= v_.link_laws()[ju].law->UpdateStep(mem_[ju], F_(j), e_(j), edot, estar(j));
+    state_(j) = mem_[ju].state;
   }
   return changed;
 }
@@ -286,8 +217,10 @@ void LinkLawStep::AddToMotion(Eigen::VectorXd& u) const {
 }
 
 void LinkLawStep::Accept() {
-  h_prev_ = F_;
-  e_prev_ = e_;
+  for (int j = 0; j < nf_; ++j) {
+    mem_[static_cast<std::size_t>(j)].h_prev = F_(j);
+    mem_[static_cast<std::size_t>(j)].e_prev = e_(j);
+  }
 }
 
 }  // namespace vbi

@@ -1,5 +1,6 @@
 // link_law_step.hpp — the nonlinear link laws (Coulomb friction, leaf hysteresis, bump stops;
-// vehicle/link_laws.hpp) inside Newmark's direct contact solve.
+// vehicle/link_law.hpp: each law gives its row and state update, LinkLaw::StepRow/UpdateStep)
+// inside Newmark's direct contact solve.
 //
 // Within a step the vehicle is linear apart from these laws and the tyres, so its motion is
 // affine in the unknown forces: with F the law forces (F > 0 pulls a link together),
@@ -67,8 +68,8 @@ class LinkLawStep {
   int nf_ = 0, nt_ = 0;
   double a1_ = 0;
   Eigen::MatrixXd Ls_, Gl_, BGl_, LsGv_, LsGl_;
-  Eigen::VectorXd LsGvPs_, F_, state_, e_, h_prev_, e_prev_, dir_;
-  std::vector<int> mode_;  // coulomb 0/±1, bump 0/±1, leaf: unused
+  Eigen::VectorXd LsGvPs_, F_, state_, e_;
+  std::vector<LawMemory> mem_;  // each law's mode, branch and previous step
   Eigen::MatrixXd Mx_, Mr_, S_, W_, Moff_;
   Eigen::VectorXd rhs_, e0_, ce_, x_, estar_, xr_, rhs_off_;
   std::vector<char> known_, known_off_, left_by_gap_;

@@ -281,7 +281,7 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
     std::map<std::string, std::size_t> colours;
     for (std::size_t j = 0; j < v.link_laws().size(); ++j) {
       const auto& law = v.link_laws()[j];
-      if (law.kind == LinkLawInstance::Kind::kBumpStop) continue;
+      if (!law.law->friction()) continue;
       const Link& ln = v.links()[static_cast<std::size_t>(law.link)];
       const int ce = lay.link_extension.at(static_cast<std::size_t>(law.link));
       const int cfr = lay.law_force.at(j);

@@ -43,37 +43,13 @@ DampingValue ReadDamping(const ConfigTable& t, std::string_view key) {
   return d;
 }
 
-// The nonlinear elements of a corner (link_laws.hpp), each an optional sub-table:
-//   [axle.friction]       kind = "coulomb" | "leaf", force = "300 lbf" (per spring),
-//                         rate_length = "0.1 in" (leaf: Fancher's beta)
-//   [axle.bump_stop]      jounce_clearance, rebound_clearance (free travel from static ride
-//                         height), stiffness
+// The nonlinear elements of a corner, each an optional sub-table:
+//   [axle.friction], [axle.bump_stop]  the link laws (vehicle/link_law.hpp: each law reads its
+//                         own table: law_coulomb.cpp, law_leaf.cpp, law_bump_stop.cpp)
 //   [axle.nonuniformity]  amplitude, rolling_radius, phase (right wheels), phase_left
 // A value that cannot be used leaves the element off; its error is recorded.
 void ReadLinkLaws(const ConfigTable& t, CornerSpec& c) {
-  if (auto f = t.OptionalTable("friction")) {
-    const std::string kind = f->Choice("kind", {"coulomb", "leaf", "none"});
-    const double F = f->Quantity("force", dim::kForce, Check::kNonNegative);
-    double beta = 0;
-    if (kind == "leaf") {
-      beta = f->Quantity("rate_length", dim::kLength, Check::kPositive);
-    } else if (f->Has("rate_length")) {
-      f->Error("rate_length", "only for kind = \"leaf\" (Fancher's exponential approach)");
-    }
-    if (std::isfinite(F) && std::isfinite(beta) && F > 0) {
-      c.friction.force = F;
-      c.friction.rate_length = beta;
-      if (kind == "coulomb") c.friction.kind = LinkFriction::Kind::kCoulomb;
-      if (kind == "leaf") c.friction.kind = LinkFriction::Kind::kLeaf;
-    }
-  }
-  if (auto b = t.OptionalTable("bump_stop")) {
-    const double cj = b->Quantity("jounce_clearance", dim::kLength, Check::kNonNegative);
-    const double cr = b->Quantity("rebound_clearance", dim::kLength, Check::kNonNegative);
-    const double kb = b->Quantity("stiffness", dim::kStiffness, Check::kPositive);
-    if (std::isfinite(cj) && std::isfinite(cr) && std::isfinite(kb) && kb > 0)
-      c.bump_stop = {true, cj, cr, kb};
-  }
+  c.laws = ReadCornerLaws(t);
   if (auto n = t.OptionalTable("nonuniformity")) {
     const double A = n->Quantity("amplitude", dim::kForce, Check::kNonNegative);
     const double R = n->Quantity("rolling_radius", dim::kLength, Check::kPositive);

@@ -1,5 +1,7 @@
 #include "vbi/vehicle/vehicle_keys.hpp"
 
+#include "vbi/vehicle/link_law.hpp"
+
 #include <deque>
 #include <span>
 #include <string>
@@ -16,14 +18,9 @@ constexpr KeyDoc kCorner[] = {
     {"tyre_stiffness", "stiffness (force/length)", "required", "tyre radial stiffness per side (every tyre of the side together)"},
     {"tyre_damping", "string", "required", "per side: a ratio (`\"3 %\"`) or a coefficient"},
     {"tyres_per_side", "integer", "1", "tyres per wheel position: 1 (single) to 4 (duals: 2); the stiffness is already their sum"},
-    {"friction", "table", "—", "suspension friction (`docs/effects.md`)"},
-    {"friction.kind", "choice", "required", "`\"coulomb\"`, `\"leaf\"` (Fancher's hysteresis) or `\"none\"`"},
-    {"friction.force", "force", "required", "friction force level per side"},
-    {"friction.rate_length", "length", "required for leaf", "leaf: Fancher's exponential approach length β"},
-    {"bump_stop", "table", "—", "bump stops on the axle–frame displacement"},
-    {"bump_stop.jounce_clearance", "length", "required", "free travel in compression from static"},
-    {"bump_stop.rebound_clearance", "length", "required", "free travel in extension from static"},
-    {"bump_stop.stiffness", "stiffness (force/length)", "required", "stop stiffness beyond the clearance"},
+};
+// (then the link laws' tables and keys, from the laws themselves: vehicle/link_law.hpp)
+constexpr KeyDoc kCornerAfterLaws[] = {
     {"nonuniformity", "table", "—", "once-per-revolution radial force of the wheels"},
     {"nonuniformity.amplitude", "force", "required", "force amplitude per wheel"},
     {"nonuniformity.rolling_radius", "length", "required", "rolling radius (the revolution's length 2πR)"},
@@ -89,7 +86,10 @@ std::span<const KeyDoc> VehicleKeys() {
     std::vector<KeyDoc> keys;
     void Add(std::span<const KeyDoc> docs) { keys.insert(keys.end(), docs.begin(), docs.end()); }
     void AddCorner(std::string_view prefix) {
-      for (const KeyDoc& k : kCorner) {
+      std::vector<KeyDoc> corner(std::begin(kCorner), std::end(kCorner));
+      for (const KeyDoc& k : CornerLawKeys(paths)) corner.push_back(k);
+      corner.insert(corner.end(), std::begin(kCornerAfterLaws), std::end(kCornerAfterLaws));
+      for (const KeyDoc& k : corner) {
         paths.push_back(std::string(prefix) + std::string(k.path));
         keys.push_back({paths.back(), k.type, k.default_value, k.meaning});
       }

@@ -40,11 +40,7 @@ VehicleModel::VehicleModel(std::string name, std::vector<RigidBody> bodies, std:
     K_ += links_[l].stiffness * a.transpose() * a;
     C_ += links_[l].damping * a.transpose() * a;
     const Link& ln = links_[l];
-    if (ln.friction.kind == LinkFriction::Kind::kCoulomb)
-      laws_.push_back({LinkLawInstance::Kind::kCoulomb, static_cast<int>(l)});
-    if (ln.friction.kind == LinkFriction::Kind::kLeaf)
-      laws_.push_back({LinkLawInstance::Kind::kLeaf, static_cast<int>(l)});
-    if (ln.bump_stop.enabled) laws_.push_back({LinkLawInstance::Kind::kBumpStop, static_cast<int>(l)});
+    for (const auto& law : ln.laws) laws_.push_back({law.get(), static_cast<int>(l)});
   }
   B_.resize(static_cast<Eigen::Index>(tyres_.size()), ndof_);
   for (std::size_t i = 0; i < tyres_.size(); ++i)

@@ -13,11 +13,13 @@
 // compressive force (no tension) and b_i the row mapping u to the tyre point's motion.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
+#include "vbi/vehicle/link_law.hpp"
 #include "vbi/vehicle/link_laws.hpp"
 
 namespace vbi {
@@ -45,25 +47,24 @@ struct BodyPoint {
 };
 
 /// A spring–dashpot pair between two body points (a suspension, a hitch spring), with
-/// optional nonlinear laws in parallel (link_laws.hpp). Its extension is D(a) − D(b) (from
-/// static equilibrium); force = k·ext + c·ext_dot (+ friction, bump stop), pulling the
-/// points together.
+/// optional nonlinear laws in parallel (link_law.hpp). Its extension is D(a) − D(b) (from
+/// static equilibrium); force = k·ext + c·ext_dot (+ its laws' forces), pulling the points
+/// together.
 struct Link {
   std::string name;
   std::string kind;     ///< "suspension", "hitch", ...
   BodyPoint a, b;       ///< a is the upper (frame) point, b the lower (axle) point
   double stiffness = 0; ///< [N/m]
   double damping = 0;   ///< [N·s/m]
-  LinkFriction friction;  ///< none, coulomb or leaf
-  BumpStop bump_stop;     ///< jounce and rebound stops
-  bool linear() const { return friction.kind == LinkFriction::Kind::kNone && !bump_stop.enabled; }
+  /// Nonlinear laws in parallel (friction before bump stops), shared by copies of the model.
+  std::vector<std::shared_ptr<const LinkLaw>> laws;
+  bool linear() const { return laws.empty(); }
 };
 
 /// One nonlinear law acting on one link: the unknown forces of a step besides the tyres'.
 struct LinkLawInstance {
-  enum class Kind { kCoulomb, kLeaf, kBumpStop };
-  Kind kind;
-  int link = -1;  ///< index into VehicleModel::links()
+  const LinkLaw* law = nullptr;  ///< owned by the link
+  int link = -1;                 ///< index into VehicleModel::links()
 };
 
 /// A tyre: spring–dashpot between a body point and the road, compression only.

@@ -122,8 +122,7 @@ VehicleModel BuildVehicle(const VehicleSpec& spec) {
     l.b = {lower, lower_x, lower_y};
     l.stiffness = c.suspension_stiffness;
     l.damping = c.suspension_damping.Coefficient(c.suspension_stiffness, m_corner);
-    l.friction = c.friction;
-    l.bump_stop = c.bump_stop;
+    l.laws = c.laws;
     links.push_back(l);
   };
   auto add_tyre = [&](const std::string& name, int body, double x, double y, const CornerSpec& c,

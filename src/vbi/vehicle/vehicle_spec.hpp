@@ -46,8 +46,8 @@ struct CornerSpec {
   double tyre_stiffness = 0;        ///< k_t per tyre [N/m]
   DampingValue tyre_damping;
   int tyres_per_side = 1;           ///< tyres of one wheel position (dual = 2): k_t multiplies
-  LinkFriction friction;            ///< per suspension spring (side): [axle.friction]
-  BumpStop bump_stop;               ///< per side: [axle.bump_stop]
+  /// Nonlinear laws of each suspension spring (side): [axle.friction], [axle.bump_stop]
+  std::vector<std::shared_ptr<const LinkLaw>> laws;
   WheelNonuniformity nonuniformity; ///< every wheel of the element: [axle.nonuniformity]
   double nonuniformity_phase_left = 0;  ///< φ of the left wheels [rad] (nonuniformity.phase: right)
 };

@@ -57,7 +57,8 @@ TEST(Diagnose, ShippedDemonstrationNamesSuspensionFriction) {
   const ModelOverlay o = ReadOverlayFile(out / "overlay.toml");
   EXPECT_EQ(fs::canonical(o.experiment()), fs::canonical(kExperiment));
   const StudyModel m = LoadStudy(o.experiment(), {}, o);
-  EXPECT_EQ(m.VehicleOf(m.experiment.runs[0]).links()[0].friction.kind, LinkFriction::Kind::kLeaf);
+  ASSERT_FALSE(m.VehicleOf(m.experiment.runs[0]).links()[0].laws.empty());
+  EXPECT_EQ(m.VehicleOf(m.experiment.runs[0]).links()[0].laws[0]->name(), "leaf");
   // Diagnosed again from its updated model it finds nothing further (both friction forms run
   // over the leaf friction now in the model).
   {

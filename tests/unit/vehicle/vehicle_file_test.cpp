@@ -344,12 +344,20 @@ phase_left = "0 deg"
 TEST(VehicleFile, ElementsBecomeLinkLawsAndWheelForcesPerSide) {
   const VehicleModel v = Read(kBase + kElements);  // the sub-tables belong to the last axle
   const Link& l = LinkNamed(v, "2R");
-  EXPECT_EQ(l.friction.kind, LinkFriction::Kind::kLeaf);
-  EXPECT_NEAR(l.friction.force, 400 * kLbf, 1e-9);
-  EXPECT_NEAR(l.friction.rate_length, 0.1 * kIn, 1e-12);
-  EXPECT_TRUE(l.bump_stop.enabled);
-  EXPECT_NEAR(l.bump_stop.jounce_clearance, 1.5 * kIn, 1e-12);
-  EXPECT_NEAR(l.bump_stop.stiffness, 20000 * kLbf / kIn, 1e-6);
+  ASSERT_EQ(l.laws.size(), 2u);  // friction before the stops
+  const LinkLaw& leaf = *l.laws[0];
+  EXPECT_EQ(leaf.name(), "leaf");
+  // From rest on a fresh branch the leaf force starts with slope F_c/β and tends to F_c.
+  const LawStepRow start = leaf.StepRow(LawMemory{}, 0.0);
+  EXPECT_NEAR(start.slope, 400 * kLbf / (0.1 * kIn), 1e-6 * start.slope);
+  const LawStepRow far = leaf.StepRow(LawMemory{}, 1.0);
+  EXPECT_NEAR(far.value + far.slope * 1.0, 400 * kLbf, 1e-6);
+  const LinkLaw& stop = *l.laws[1];
+  EXPECT_EQ(stop.name(), "bump stop");
+  double state = 0;
+  EXPECT_EQ(stop.OdeForce(-1.4 * kIn, 0.0, nullptr, nullptr, 1e-3, &state), 0.0);  // inside the 1.5 in
+  EXPECT_NEAR(stop.OdeForce(-1.6 * kIn, 0.0, nullptr, nullptr, 1e-3, &state), -20000 * kLbf / kIn * 0.1 * kIn, 1e-6);
+  EXPECT_EQ(state, -1.0);
   EXPECT_TRUE(LinkNamed(v, "1R").linear());
   EXPECT_EQ(v.link_laws().size(), 4u);  // leaf + stop on 2R and 2L
   EXPECT_NEAR(TyreNamed(v, "2R").nonuniformity.phase, M_PI / 2, 1e-12);
