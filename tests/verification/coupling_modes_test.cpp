@@ -183,7 +183,7 @@ std::vector<Eigen::VectorXd> GirderUnderRecordedForces(const Crossing& c, const 
     for (int i = 0; i < c.vehicle->ntyres(); ++i) {
       const double x = c.TyreStation(i, t) - c.bridge_start;
       if (!(x > 0 && x < br.length())) continue;
-      br.Shape(x, row);
+      br.Shape(x, 0.0, row);
       for (int j = 0; j < row.size(); ++j) f(row.idx(j)) += row.N(j) * c.load_fraction * rec.P[k](i);
     }
     const Eigen::VectorXd wn =

@@ -111,7 +111,7 @@ struct Synthetic {
     c.gauge_stations = {kL / 2};
     c.gauge_instruments = {spec};
     ShapeRow row;
-    girder.Shape(kL / 2, row);
+    girder.Shape(kL / 2, 0.0, row);
     shape = Eigen::VectorXd::Zero(girder.ndof());
     for (int k = 0; k < row.size(); ++k) shape(row.idx(k)) += row.N(k);
     for (int k = 0; k < row.size(); ++k) shape_defl += row.N(k) * shape(row.idx(k));

@@ -225,7 +225,7 @@ int FeGirder::ElementAt(double x) const {
   return span_first_[s] + local;
 }
 
-void FeGirder::Shape(double x, ShapeRow& row) const {
+void FeGirder::Shape(double x, double /*y: a line girder*/, ShapeRow& row) const {
   if (row.idx.size() != 4) {
     row.idx.resize(4);
     row.N.resize(4);
@@ -266,14 +266,14 @@ std::string FeGirder::Describe() const {
 Eigen::VectorXd FeGirder::PointLoad(double x, double P) const {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(ndof_);
   ShapeRow row;
-  Shape(x, row);
+  Shape(x, 0.0, row);
   for (int k = 0; k < row.size(); ++k) f(row.idx[k]) += row.N[k] * P;
   return f;
 }
 
 double FeGirder::Deflection(const Eigen::VectorXd& u, double x) const {
   ShapeRow row;
-  Shape(x, row);
+  Shape(x, 0.0, row);
   double w = 0.0;
   for (int k = 0; k < row.size(); ++k) w += row.N[k] * u(row.idx[k]);
   return w;
@@ -281,7 +281,7 @@ double FeGirder::Deflection(const Eigen::VectorXd& u, double x) const {
 
 double FeGirder::Slope(const Eigen::VectorXd& u, double x) const {
   ShapeRow row;
-  Shape(x, row);
+  Shape(x, 0.0, row);
   double s = 0.0;
   for (int k = 0; k < row.size(); ++k) s += row.dN[k] * u(row.idx[k]);
   return s;

@@ -99,7 +99,7 @@ GirderResponses::GirderResponses(const Structure& s, std::vector<ResponseSection
     elem_left_.push_back(left);
     elem_right_.push_back(right);
     rows_.emplace_back();
-    s_.Shape(x, rows_.back());
+    s_.Shape(x, 0.0, rows_.back());
   }
   for (double xs : sup) {
     int node = 0;
@@ -123,7 +123,7 @@ Eigen::VectorXd GirderResponses::Loads(const std::vector<PointForce>& loads) con
   Eigen::VectorXd f = Eigen::VectorXd::Zero(fe_->ndof());
   ShapeRow r;
   for (const PointForce& p : loads) {
-    fe_->Shape(p.x, r);
+    fe_->Shape(p.x, 0.0, r);
     for (int k = 0; k < r.size(); ++k) f(r.idx(k)) += r.N(k) * p.P;
   }
   return f;

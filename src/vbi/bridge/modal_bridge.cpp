@@ -230,7 +230,7 @@ void ModalBridge::Finish() {
   }
 }
 
-void ModalBridge::Shape(double x, ShapeRow& row) const {
+void ModalBridge::Shape(double x, double /*y: modes of a line girder*/, ShapeRow& row) const {
   if (row.idx.size() != n_) {
     row.idx.resize(n_);
     row.N.resize(n_);

@@ -14,7 +14,7 @@ class RigidGround : public Structure {
   const Eigen::SparseMatrix<double>& K() const override { return empty_; }
   bool diagonal() const override { return true; }
   double length() const override { return 0.0; }
-  void Shape(double, ShapeRow& row) const override {
+  void Shape(double, double, ShapeRow& row) const override {
     row.idx.resize(0);
     row.N.resize(0);
     row.dN.resize(0);

@@ -1,9 +1,12 @@
 // structure.hpp — the interface the coupling sees of a bridge: a linear structure
 //     M ü + C u̇ + K u = f
 // in generalized coordinates u (FE nodal displacements/rotations, or modal coordinates),
-// with deflection w(x) = N(x)·u at deck station x [m from the bridge start], positive
-// DOWNWARD, and a point force P (downward) at x entering as f += N(x)ᵀ P (consistent nodal
-// loads). Both the full FE girder and its modal reduction implement it.
+// with deflection w(x, y) = N(x, y)·u at deck point (x, y) — station x [m from the bridge
+// start] and lateral offset y [m from the structure's reference line, + to the left of the
+// direction of travel] — positive DOWNWARD, and a point force P (downward) at (x, y) entering
+// as f += N(x, y)ᵀ P (consistent nodal loads). The full FE girder and its modal reduction
+// implement it (a line girder: N does not depend on y); a grillage or plate would too, and
+// say so with varies_across().
 #pragma once
 
 #include <string>
@@ -32,12 +35,19 @@ class Structure {
   virtual const Eigen::SparseMatrix<double>& M() const = 0;
   virtual const Eigen::SparseMatrix<double>& C() const = 0;
   virtual const Eigen::SparseMatrix<double>& K() const = 0;
-  /// True when M, C, K are diagonal (modal form): integrators may then work per coordinate.
+  /// True when M, C, K are diagonal (modal form): integrators may then work per coordinate,
+  /// and every shape row lists all coordinates in order (idx = 0..ndof−1).
   virtual bool diagonal() const = 0;
   /// Deck length [m]; stations outside [0, length()] have no deflection.
   virtual double length() const = 0;
-  /// Shape functions at station x in [0, length()]. Fills `row` (reusing its storage).
-  virtual void Shape(double x, ShapeRow& row) const = 0;
+  /// Shape functions at deck point (x, y), x in [0, length()]. Fills `row` (reusing its
+  /// storage). A line girder ignores y.
+  virtual void Shape(double x, double y, ShapeRow& row) const = 0;
+  /// True when the response varies across the deck: two load points at one station but at
+  /// different offsets then have different shape rows (integrators may share a row between
+  /// tyres only when they are at the same point, or at one station of a structure that does not
+  /// vary across). A line girder: false.
+  virtual bool varies_across() const { return false; }
   /// Short description for reports ("FE, 30 elements, 58 dof", "modal, 10 modes").
   virtual std::string Describe() const = 0;
 };

@@ -53,6 +53,10 @@ void Crossing::Validate() const {
                                    g / unit::kFoot, bridge->length() / unit::kFoot));
 }
 
+double Crossing::TyreOffset(int i) const {
+  return lateral_offset + vehicle->tyres()[static_cast<std::size_t>(i)].point.y;
+}
+
 std::pair<double, double> Crossing::RolledStations() const {
   double first = 0.0, last = 0.0;  // tyre stations behind the first axle: min and max
   for (int i = 0; i < vehicle->ntyres(); ++i) {
@@ -143,7 +147,7 @@ CrossingRecorder::CrossingRecorder(const Crossing& c) : c_(c) {
   defl_.resize(c.gauge_stations.size());
   gauge_rows_.resize(c.gauge_stations.size());
   for (std::size_t g = 0; g < c.gauge_stations.size(); ++g)
-    c.bridge->Shape(c.gauge_stations[g], gauge_rows_[g]);
+    c.bridge->Shape(c.gauge_stations[g], 0.0, gauge_rows_[g]);
 }
 
 void CrossingRecorder::Record(double t, const Eigen::VectorXd& P, const Eigen::VectorXd& u,

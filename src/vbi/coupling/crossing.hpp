@@ -56,8 +56,14 @@ struct Crossing {
   /// response columns (moment, shear, reactions, deck acceleration; docs/bridge_responses.md).
   const GirderResponses* responses = nullptr;
 
+  /// Lateral offset of the vehicle's centreline from the structure's reference line [m, + to
+  /// the left of the direction of travel]; a tyre is at lateral_offset + its vehicle y.
+  double lateral_offset = 0;
+
   /// Station of tyre i at time t [m].
   double TyreStation(int i, double t) const;
+  /// Lateral offset of tyre i on the deck [m] (the Structure's y).
+  double TyreOffset(int i) const;
   /// Profile of tyre i's wheel path.
   const RoadProfile& PathOf(int i) const;
   /// Checks the set-up (speed > 0, vehicle starts off the deck, ...); throws InputError.

@@ -82,7 +82,7 @@ class CrossingOde : public OdeSystem {
       c_.PathOf(i).Evaluate(s, road.z, road.z_slope);
       const double xb = s - c_.bridge_start;
       const bool on_deck = contact::OnDeck(xb, L);
-      if (on_deck) br_.Shape(xb, rows_[static_cast<std::size_t>(i)]);  // Rhs loads the girder with it
+      if (on_deck) br_.Shape(xb, c_.TyreOffset(i), rows_[static_cast<std::size_t>(i)]);  // Rhs loads the girder with it
       if (feedback && on_deck) {
         const ShapeRow& r = rows_[static_cast<std::size_t>(i)];
         double slope = 0, vel = 0;

@@ -181,14 +181,23 @@ TimeHistory RunNewmark(const Crossing& c, const NewmarkOptions& opt, RunSummary*
   Eigen::VectorXd z(nt), zs(nt);
   Eigen::MatrixXd A(nt, nt);
   std::vector<char> active(static_cast<std::size_t>(nt), 1);
-  // Load points: the distinct vehicle stations of the tyres (a left/right pair is one point).
-  std::vector<double> point_x;
+  // Load points: the distinct deck points of the tyres (vehicle station, lateral offset). Tyres
+  // share a point's shape row only where the structure's response is the same for them: at one
+  // point, or at one station of a structure that does not vary across the deck (a line girder,
+  // where a left/right pair is one point).
+  std::vector<double> point_x, point_y;
   std::vector<int> point_of(static_cast<std::size_t>(nt));
+  const bool across = br.varies_across();
   for (int i = 0; i < nt; ++i) {
     const double x = veh.tyres()[static_cast<std::size_t>(i)].point.x;
-    auto it = std::find(point_x.begin(), point_x.end(), x);
-    point_of[static_cast<std::size_t>(i)] = static_cast<int>(it - point_x.begin());
-    if (it == point_x.end()) point_x.push_back(x);
+    const double y = across ? c.TyreOffset(i) : 0.0;
+    std::size_t p = 0;
+    while (p < point_x.size() && !(point_x[p] == x && point_y[p] == y)) ++p;
+    point_of[static_cast<std::size_t>(i)] = static_cast<int>(p);
+    if (p == point_x.size()) {
+      point_x.push_back(x);
+      point_y.push_back(y);
+    }
   }
   const int np = static_cast<int>(point_x.size());
   std::vector<ShapeRow> rows(static_cast<std::size_t>(np));
@@ -259,7 +268,7 @@ TimeHistory RunNewmark(const Crossing& c, const NewmarkOptions& opt, RunSummary*
       const double st = c.front_start + V * t - tyre_x[static_cast<std::size_t>(i)];
       path[static_cast<std::size_t>(i)]->Evaluate(st, z(i), zs(i));
     }
-    // Girder under every load point (tyres at one station share it: the girder is a line).
+    // The structure under every load point.
     for (int p = 0; p < np; ++p) {
       const auto pu = static_cast<std::size_t>(p);
       const double x = c.front_start + V * t - point_x[pu] - c.bridge_start;
@@ -269,7 +278,7 @@ TimeHistory RunNewmark(const Crossing& c, const NewmarkOptions& opt, RunSummary*
         continue;
       }
       ShapeRow& r = rows[pu];
-      br.Shape(x, r);
+      br.Shape(x, point_y[pu], r);
       pd(p) = bridge.Dot(r, bridge.what(), r.N);
       pth(p) = bridge.Dot(r, bridge.what(), r.dN);
       pcb(p) = bridge.Dot(r, hist_b, r.N);

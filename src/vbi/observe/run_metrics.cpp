@@ -15,7 +15,7 @@ GaugeInfluence::GaugeInfluence(const Structure& b, const std::vector<double>& ga
   if (ldlt.info() != Eigen::Success) throw SolverError("girder stiffness is singular");
   ShapeRow r;
   for (double xg : gauge_stations) {
-    b.Shape(xg, r);
+    b.Shape(xg, 0.0, r);
     Eigen::VectorXd n = Eigen::VectorXd::Zero(b.ndof());
     for (int k = 0; k < r.size(); ++k) n(r.idx(k)) += r.N(k);
     influence_.push_back(ldlt.solve(n));
@@ -44,7 +44,7 @@ std::vector<double> StaticCrawl::Deflections(double front) const {
   for (int i = 0; i < c_.vehicle->ntyres(); ++i) {
     const double x = front - c_.vehicle->tyres()[static_cast<std::size_t>(i)].point.x - c_.bridge_start;
     if (!(x > 0 && x < L)) continue;
-    c_.bridge->Shape(x, r);
+    c_.bridge->Shape(x, c_.TyreOffset(i), r);
     for (std::size_t g = 0; g < out.size(); ++g) out[g] += c_.load_fraction * Ps_(i) * influence_->At(g, r);
   }
   return out;

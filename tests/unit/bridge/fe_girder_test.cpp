@@ -88,12 +88,12 @@ TEST(bridge_FeGirder, ShapeReproducesCubicsExactly) {
 TEST(bridge_FeGirder, ShapeRowHasFourEntriesAndDoesNotReallocate) {
   const FeGirder g(Uniform(3, 20.0, 10));
   ShapeRow row;
-  g.Shape(5.0, row);
+  g.Shape(5.0, 0.0, row);
   ASSERT_EQ(row.size(), 4);
   const int* idx = row.idx.data();
   const double* N = row.N.data();
   for (double x : {-3.0, 0.0, 0.5, 19.99, 20.0, 33.3, 60.0, 70.0}) {
-    g.Shape(x, row);
+    g.Shape(x, 0.0, row);
     EXPECT_EQ(row.size(), 4);
     EXPECT_EQ(row.idx.data(), idx);  // same storage: no allocation in the hot loop
     EXPECT_EQ(row.N.data(), N);
@@ -103,15 +103,15 @@ TEST(bridge_FeGirder, ShapeRowHasFourEntriesAndDoesNotReallocate) {
     }
   }
   // At a support the deflection weight is exactly zero; off the deck everything is zero.
-  g.Shape(20.0, row);
+  g.Shape(20.0, 0.0, row);
   EXPECT_EQ(row.N.cwiseAbs().maxCoeff(), 0.0);
   EXPECT_GT(row.dN.cwiseAbs().maxCoeff(), 0.0);  // the support rotates
-  g.Shape(-0.1, row);
+  g.Shape(-0.1, 0.0, row);
   EXPECT_EQ(row.N.cwiseAbs().maxCoeff() + row.dN.cwiseAbs().maxCoeff(), 0.0);
-  g.Shape(60.1, row);
+  g.Shape(60.1, 0.0, row);
   EXPECT_EQ(row.N.cwiseAbs().maxCoeff() + row.dN.cwiseAbs().maxCoeff(), 0.0);
   // Interior: the Hermite deflection weights sum to one (rigid translation).
-  g.Shape(33.3, row);
+  g.Shape(33.3, 0.0, row);
   EXPECT_NEAR(row.N[0] + row.N[2], 1.0, 1e-14);
 }
 

@@ -78,8 +78,8 @@ TEST(bridge_ModalBridge, ShapeIsTheFeShapeTimesTheModes) {
   const ModalBridge mb(FeGirder(b), 7);
   ShapeRow fe_row, row;
   for (double x : {0.0, 1.3, 8.0, 20.0, 25.55, 47.0, 66.9, 67.0}) {
-    mb.fe().Shape(x, fe_row);
-    mb.Shape(x, row);
+    mb.fe().Shape(x, 0.0, fe_row);
+    mb.Shape(x, 0.0, row);
     ASSERT_EQ(row.size(), 7);
     for (int k = 0; k < 7; ++k) {
       double N = 0, dN = 0;
@@ -96,12 +96,12 @@ TEST(bridge_ModalBridge, ShapeIsTheFeShapeTimesTheModes) {
   }
   // Off the deck: no deflection; same storage reused.
   const double* data = row.N.data();
-  mb.Shape(-1.0, row);
+  mb.Shape(-1.0, 0.0, row);
   EXPECT_EQ(row.N.data(), data);
   EXPECT_EQ(row.N.cwiseAbs().maxCoeff() + row.dN.cwiseAbs().maxCoeff(), 0.0);
   // A row last used by the FE model (4 entries) is resized and re-indexed.
-  mb.fe().Shape(5.0, row);
-  mb.Shape(5.0, row);
+  mb.fe().Shape(5.0, 0.0, row);
+  mb.Shape(5.0, 0.0, row);
   EXPECT_EQ(row.size(), 7);
   EXPECT_EQ(row.idx[6], 6);
 }
@@ -130,7 +130,7 @@ TEST(bridge_ModalBridge, AllModesUseTheDenseSolverAndGiveTheStaticSolution) {
   const Eigen::VectorXd q = (mb.modes().transpose() * f).cwiseQuotient(mb.omega().array().square().matrix());
   ShapeRow row;
   for (double x : {5.0, 27.3, 44.0}) {
-    mb.Shape(x, row);
+    mb.Shape(x, 0.0, row);
     EXPECT_NEAR(row.N.dot(q), fe.Deflection(u, x), 1e-9 * std::abs(fe.Deflection(u, 27.3)));
   }
   EXPECT_THROW(ModalBridge(FeGirder(b), n + 1), InputError);
