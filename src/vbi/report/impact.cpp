@@ -39,35 +39,57 @@ unsigned long long Mix(unsigned long long x) {
   return x ^ (x >> 31);
 }
 
-struct Code {
-  std::string name;
-  double value;
-};
+}  // namespace
 
-// Loaded length [ft] for AASHTO Standard Specifications Art. 3.8.2.2 at a location: the span
-// of a section inside a span; the average of the two spans at an interior support (negative
-// moment, reaction); the span on that side for the shear beside a support.
-double LoadedLengthFt(const std::string& loc, double x, const std::vector<double>& supports,
-                      const std::string& response) {
+double AashtoLoadedLengthFt(const std::string& loc, double x, const std::vector<double>& supports,
+                            const std::string& response) {
   const int n = static_cast<int>(supports.size()) - 1;
-  const bool left = loc.size() > 5 && loc.substr(loc.size() - 5) == " left";
-  const bool right = loc.size() > 6 && loc.substr(loc.size() - 6) == " right";
+  VBI_CHECK(n >= 1, "AashtoLoadedLengthFt: a girder needs two supports");
+  auto span = [&](int s) { return supports[static_cast<std::size_t>(s + 1)] - supports[static_cast<std::size_t>(s)]; };
+  const bool left = loc.ends_with(" left"), right = loc.ends_with(" right");
   for (int k = 0; k <= n; ++k)
     if (std::abs(x - supports[static_cast<std::size_t>(k)]) < 1e-6) {
-      auto span = [&](int s) { return supports[static_cast<std::size_t>(s + 1)] - supports[static_cast<std::size_t>(s)]; };
       if (k == 0) return span(0) / unit::kFoot;
       if (k == n) return span(n - 1) / unit::kFoot;
       if (response == "shear" && left) return span(k - 1) / unit::kFoot;
       if (response == "shear" && right) return span(k) / unit::kFoot;
       return 0.5 * (span(k - 1) + span(k)) / unit::kFoot;
     }
-  for (int s = 0; s < n; ++s)
-    if (x <= supports[static_cast<std::size_t>(s + 1)])
-      return (supports[static_cast<std::size_t>(s + 1)] - supports[static_cast<std::size_t>(s)]) / unit::kFoot;
-  return (supports.back() - supports[supports.size() - 2]) / unit::kFoot;
+  int s = n - 1;  // the span holding x (the last one beyond the girder's end)
+  for (int k = 0; k < n; ++k)
+    if (x <= supports[static_cast<std::size_t>(k + 1)]) {
+      s = k;
+      break;
+    }
+  if (response == "shear" && std::isfinite(x))  // to the far reaction of the span
+    return std::max(x - supports[static_cast<std::size_t>(s)], supports[static_cast<std::size_t>(s + 1)] - x) /
+           unit::kFoot;
+  return span(s) / unit::kFoot;
 }
 
-}  // namespace
+double AashtoStandardImpact(double loaded_length_ft) { return std::min(0.30, 50.0 / (loaded_length_ft + 125.0)); }
+
+double CsaS6Allowance(int axles) { return axles >= 3 ? 0.25 : axles == 2 ? 0.30 : 0.40; }
+
+std::vector<ImpactCode> DeckImpactCodes() {
+  return {{"AASHTO LRFD Table 3.6.2.1-1 deck joints", 0.75},
+          {"AASHTO LRFD Table 3.6.2.1-1 all other limit states", 0.33},
+          {"EN 1991-2 4.6.1(6) fatigue near an expansion joint (dphi_fat = 1.3)", 1.30 - 1.0},
+          {"report 108-1F deck wheel-load impact, lower end (150 %)", 1.50},
+          {"report 108-1F deck wheel-load impact, upper end (200 %)", 2.00}};
+}
+
+std::vector<ImpactCode> GirderImpactCodes(const std::string& response, const std::string& location, double x,
+                                          const std::vector<double>& supports, int axles, UnitSystem units) {
+  const double Lft = AashtoLoadedLengthFt(location, x, supports, response);
+  // (the formula takes L in ft; in SI outputs the metres are given beside)
+  const std::string in_m = units == UnitSystem::kSI ? fmt::format(" ({:.4g} m)", Lft * unit::kFoot) : "";
+  return {{fmt::format("AASHTO Standard Specifications 3.8.2.1 I = 50/(L+125) <= 0.30, L = {:.4g} ft{}", Lft, in_m),
+           AashtoStandardImpact(Lft)},
+          {"AASHTO LRFD Table 3.6.2.1-1 all other limit states", 0.33},
+          {"AASHTO LRFD Table 3.6.2.1-1 fatigue and fracture", 0.15},
+          {fmt::format("CSA S6-14 3.8.4.5.3 ({} axle{})", axles, axles == 1 ? "" : "s"), CsaS6Allowance(axles)}};
+}
 
 double Quantile(std::vector<double> v, double p) {
   if (v.empty()) return NAN;
@@ -243,7 +265,6 @@ ImpactResult RunImpact(const ImpactOptions& o, const fs::path& experiment_file,
     for (const auto& ty : m0.vehicle->tyres()) axle_x.insert(std::round(ty.point.x * 1e6) / 1e6);
   }
   const int axles = static_cast<int>(axle_x.size());
-  const double csa = axles >= 3 ? 0.25 : axles == 2 ? 0.30 : 0.40;
   for (int c = 0; c < nc; ++c)
     for (int v = 0; v < nv; ++v) {
       const auto& first = values[0][static_cast<std::size_t>(c * nv + v)];
@@ -258,24 +279,11 @@ ImpactResult RunImpact(const ImpactOptions& o, const fs::path& experiment_file,
         for (double x : xs) mean += x / static_cast<double>(xs.size());
         if (!std::isfinite(mean)) continue;  // no static value there (deflection at a support)
         const double p95 = Quantile(xs, 0.95);
-        std::vector<Code> codes;
-        if (first[j].response == "deck_impact") {
-          codes = {{"AASHTO LRFD Table 3.6.2.1-1 deck joints", 0.75},
-                   {"AASHTO LRFD Table 3.6.2.1-1 all other limit states", 0.33},
-                   {"EN 1991-2 4.6.1(6) fatigue near an expansion joint (dphi_fat = 1.3)", 0.30},
-                   {"report 108-1F deck wheel-load impact, lower end (150 %)", 1.50},
-                   {"report 108-1F deck wheel-load impact, upper end (200 %)", 2.00}};
-        } else {
-          const double Lft = LoadedLengthFt(first[j].location, first[j].x, supports, first[j].response);
-          // (the formula takes L in ft; in SI outputs the metres are given beside)
-          const std::string in_m = o.units == UnitSystem::kSI ? fmt::format(" ({:.4g} m)", Lft * unit::kFoot) : "";
-          codes = {{fmt::format("AASHTO Standard Specifications 3.8.2.1 I = 50/(L+125) <= 0.30, L = {:.4g} ft{}", Lft, in_m),
-                    std::min(0.30, 50.0 / (Lft + 125.0))},
-                   {"AASHTO LRFD Table 3.6.2.1-1 all other limit states", 0.33},
-                   {"AASHTO LRFD Table 3.6.2.1-1 fatigue and fracture", 0.15},
-                   {fmt::format("CSA S6-14 3.8.4.5.3 ({} axle{})", axles, axles == 1 ? "" : "s"), csa}};
-        }
-        for (const Code& cd : codes)
+        const std::vector<ImpactCode> codes =
+            first[j].response == "deck_impact"
+                ? DeckImpactCodes()
+                : GirderImpactCodes(first[j].response, first[j].location, first[j].x, supports, axles, o.units);
+        for (const ImpactCode& cd : codes)
           res.rows.push_back({first[j].response, first[j].location, o.classes[static_cast<std::size_t>(c)],
                               speeds[static_cast<std::size_t>(v)], texts[static_cast<std::size_t>(v)], mean, p95,
                               cd.name, cd.value, p95 > cd.value});

@@ -60,6 +60,44 @@ struct ImpactResult {
   std::map<std::string, std::string> governing;
 };
 
+/// One code value and the clause it comes from (docs/bridge_impact.md has the table).
+struct ImpactCode {
+  std::string name;  ///< clause and, for AASHTO Standard, the loaded length ("L = 50 ft")
+  double value = 0;  ///< dynamic allowance (impact factor) [-]
+};
+
+/// Loaded length L [ft] of AASHTO Standard Specifications Art. 3.8.2.2 for `response` at a
+/// location at station x [m] of a girder on `supports` (stations [m], ascending):
+///  - at an interior support: the mean of the two adjacent spans (3.8.2.2(e), negative moment;
+///    used for the reaction too), except the shear beside it (location "... left" / "... right"):
+///    the span on that side (3.8.2.2(d), the loaded portion from the support to the far one);
+///  - at an end support: its span;
+///  - inside a span: the span (3.8.2.2(c), (e) positive moment; deflection likewise), except the
+///    shear: the distance from the section to the farther support of its span (3.8.2.2(d),
+///    "the length of the loaded portion of span from the point under consideration to the far
+///    reaction").
+double AashtoLoadedLengthFt(const std::string& location, double x, const std::vector<double>& supports,
+                            const std::string& response);
+
+/// AASHTO Standard Specifications Art. 3.8.2.1: I = 50/(L + 125) ≤ 0.30, L [ft] (the cap binds
+/// for L < 41.67 ft).
+double AashtoStandardImpact(double loaded_length_ft);
+
+/// CSA S6-14 cl. 3.8.4.5.3 dynamic load allowance by the number of axles: 0.40 one, 0.30 two,
+/// 0.25 three or more.
+double CsaS6Allowance(int axles);
+
+/// The code values beside the deck impact factor (peak tyre force on the deck / static − 1):
+/// LRFD deck joints 0.75 and all other limit states 0.33, EN 1991-2 4.6.1(6) Δφ_fat − 1 = 0.30,
+/// report 108-1F 1.50 and 2.00.
+std::vector<ImpactCode> DeckImpactCodes();
+
+/// The code values beside a girder response's impact factor at a location (station x [m]):
+/// AASHTO Standard with its loaded length (in ft; in SI outputs the metres beside), LRFD 0.33
+/// and fatigue 0.15, CSA S6 for `axles` axles.
+std::vector<ImpactCode> GirderImpactCodes(const std::string& response, const std::string& location, double x,
+                                          const std::vector<double>& supports, int axles, UnitSystem units);
+
 /// Runs the Monte Carlo. `progress(done, total)` after each sample (serialized). Writes the
 /// generated experiment to `experiment_file` (its paths relative to it). Throws InputError
 /// for bad options or files.
