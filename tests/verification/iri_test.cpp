@@ -17,6 +17,8 @@
 
 #include <cmath>
 #include <complex>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <vector>
 
@@ -24,6 +26,7 @@
 
 #include "vbi/core/error.hpp"
 #include "vbi/road/iso8608.hpp"
+#include "vbi/road/profile_spec.hpp"
 
 namespace vbi {
 namespace {
@@ -80,6 +83,31 @@ TEST(Iri, SineProfileMatchesTheClosedForm) {
     EXPECT_TRUE(WithinSampling(iri / expected, lambda, dx)) << "IRI " << iri << " m/km, closed form "
                                                             << expected;
   }
+}
+
+// A measured-profile file, through its reader: a sine of 0.2 in amplitude and 10 ft wavelength
+// written as station_ft,elevation_in every 0.25 ft (0.0762 m: the base is k = 3 samples,
+// 0.2286 m). Read back in SI, its IRI is the closed form's for a = 5.08 mm, λ = 3.048 m.
+TEST(Iri, MeasuredProfileFileMatchesTheClosedForm) {
+  const auto dir = std::filesystem::temp_directory_path() / "vbi_iri_measured_test";
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "sine_profile.csv";
+  {
+    std::ofstream os(file);
+    os.precision(12);
+    os << "# a 0.2-in, 10-ft sine (test data written by iri_test.cpp)\nstation_ft,elevation_in\n";
+    const int n = 4 * 13124;  // 4000 m at 0.25 ft, cut below to whole periods: 1312 of 10 ft
+    for (int j = 0; j <= n - n % 40; ++j) os << 0.25 * j << "," << 0.2 * std::sin(2 * kPi * j / 40.0) << "\n";
+  }
+  const ProfileSamples p = ReadProfileCsv(file);
+  std::filesystem::remove_all(dir);
+  ASSERT_GT(p.s.size(), 50000u);
+  const double dx = p.s[1] - p.s[0];
+  EXPECT_NEAR(dx, 0.25 * 0.3048, 1e-12);
+  const double iri = InternationalRoughnessIndex(p.z, dx);
+  const double a = 0.2 * 0.0254, lambda = 10 * 0.3048;
+  EXPECT_TRUE(WithinSampling(iri / SineIri(a, lambda, dx), lambda, dx))
+      << "IRI " << iri << " m/km, closed form " << SineIri(a, lambda, dx);
 }
 
 // Sampling: the 0.25 m base at dx = 0.05, 0.125 and 0.25 m (k = 5, 2, 1) also follows it.

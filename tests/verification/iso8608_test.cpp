@@ -58,6 +58,39 @@ TEST(Iso8608, ClassTable) {
   EXPECT_DOUBLE_EQ(IsoPsd(64e-6, 2.0, 0.2), 16e-6);
 }
 
+// ISO 8608 Table 1 (w = 2), Gd(n0) at n0 = 0.1 cycles/m in 1e-6 m^3: A < 32, B 32–128, C 128–512,
+// D 512–2048, E 2048–8192, F 8192–32768, G 32768–131072, H > 131072; each class spans a factor 4
+// about its geometric mean (16, 64, ..., 262144).
+TEST(Iso8608, ClassBoundariesAndTheLevelAtN0) {
+  const double bounds[7] = {32e-6, 128e-6, 512e-6, 2048e-6, 8192e-6, 32768e-6, 131072e-6};
+  const auto& c = IsoRoughnessClasses();
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_NEAR(c[i].upper, bounds[i], 1e-18) << c[i].name;
+    EXPECT_NEAR(c[i + 1].lower, bounds[i], 1e-18) << c[i + 1].name;
+    EXPECT_NEAR(c[i + 1].mean, std::sqrt(bounds[i] * (4 * bounds[i])), 1e-15) << c[i + 1].name;
+    // Just below a boundary is the class below, the boundary itself the class above.
+    EXPECT_EQ(IsoClassOf(bounds[i] * (1 - 1e-9)), std::string(1, 'A' + i));
+    EXPECT_EQ(IsoClassOf(bounds[i]), std::string(1, 'A' + i + 1));
+  }
+  // Gd(n) = Gd(n0) (n/n0)^-w with n0 = 0.1 cycles/m: the class level is the PSD at 0.1 cycles/m
+  // whatever the waviness, and a decade above it is 100 times lower (w = 2).
+  EXPECT_EQ(kIsoN0, 0.1);
+  for (double w : {1.5, 2.0, 3.0}) EXPECT_DOUBLE_EQ(IsoPsd(256e-6, w, 0.1), 256e-6);
+  EXPECT_DOUBLE_EQ(IsoPsd(256e-6, 2.0, 1.0), 256e-6 / 100);   // class C at 1 cycle/m: 2.56e-6 m^3
+  EXPECT_DOUBLE_EQ(IsoPsd(16e-6, 2.0, 0.05), 16e-6 * 4);      // class A at 20 m wavelength
+  // The class fit of exact power-law bands returns their level at n0 and w.
+  PsdBands b;
+  for (double n : {0.0125, 0.025, 0.05, 0.1, 0.2, 0.4, 0.8, 1.6}) {
+    b.n.push_back(n);
+    b.psd.push_back(1024e-6 * std::pow(n / 0.1, -2.0));
+    b.count.push_back(1);
+  }
+  const IsoClassEstimate e = EstimateIsoClass(b);
+  EXPECT_NEAR(e.gd_n0, 1024e-6, 1e-12 * 1024e-6);
+  EXPECT_NEAR(e.waviness, 2.0, 1e-12);
+  EXPECT_EQ(e.roughness_class, "D");
+}
+
 TEST(Iso8608, EveryRealisationHasThePsdAtItsHarmonics) {
   for (const std::string paths : {"identical", "independent"}) {
     const Iso8608Tracks t = GenerateIso8608(Params(paths, 3), kN);

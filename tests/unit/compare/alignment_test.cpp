@@ -177,6 +177,38 @@ TEST(Metrics, KnownSignals) {
   EXPECT_NE(cm.Table().find("| overall | 0.224"), std::string::npos) << cm.Table();
 }
 
+// The normalisation, by hand: m = 3 + sin (whole periods: mean 3, mean square 9 + 1/2), s = m +
+// 0.3: RMS(e) = 0.3, NRMSE = 0.3/√9.5 = 0.0973 (over the RMS, static part included), dynamic
+// NRMSE = 0.3/√0.5 = 0.424 (over the standard deviation); overall with a second channel of
+// NRMSE 0.2 = √((0.3²/9.5 + 0.2²)/2): each channel by its own RMS, equally weighted.
+TEST(Metrics, NormalisationByHand) {
+  std::vector<double> m, s, m2, s2;
+  for (int i = 0; i < 1000; ++i) {
+    const double v = std::sin(2 * test::kPi * i / 100.0);
+    m.push_back(3 + v);
+    s.push_back(3 + v + 0.3);
+    m2.push_back(50 * v);
+    s2.push_back(50 * 1.2 * v);
+  }
+  const ChannelMetrics c = CompareChannel("G1", m, s);
+  EXPECT_NEAR(c.rms_measured, std::sqrt(9.5), 1e-12);
+  EXPECT_NEAR(c.rms_residual, 0.3, 1e-12);
+  EXPECT_NEAR(c.nrmse, 0.3 / std::sqrt(9.5), 1e-12);
+  EXPECT_NEAR(c.nrmse_dynamic, 0.3 / std::sqrt(0.5), 1e-9);
+  EXPECT_NEAR(c.peak_error, 0.3 / 4.0, 1e-12);  // max|s| = 4.3 against max|m| = 4
+  EXPECT_NEAR(c.max_abs_residual, 0.3, 1e-12);
+  AlignedSignals al;
+  al.ids = {"G1", "S1"};
+  al.kinds = {ChannelKind::kGauge, ChannelKind::kGauge};
+  al.measured = {m, m2};
+  al.simulated = {s, s2};
+  al.t.resize(m.size());
+  const ComparisonMetrics cm = Compare(al);
+  EXPECT_NEAR(cm.channels[1].nrmse, 0.2, 1e-12);
+  EXPECT_NEAR(cm.nrmse, std::sqrt((0.09 / 9.5 + 0.04) / 2), 1e-12);
+  EXPECT_NEAR(cm.nrmse_dynamic, std::sqrt((0.09 / 0.5 + 0.04) / 2), 1e-9);
+}
+
 TEST(Metrics, DynamicNrmseIgnoresTheStaticPart) {
   std::vector<double> m, s;
   for (int i = 0; i < 1000; ++i) {
