@@ -66,6 +66,11 @@ endif()
 # vbi_layer(NAME DEPS...) builds src/vbi/NAME/*.cpp into vbi_NAME and checks at configure time
 # that its sources include only headers of NAME itself and of the layers it is allowed to
 # use (DEPS and theirs): an include that points up or sideways is a configure error.
+# Where the tests, benchmarks and fuzz targets find the shipped data (bridges/, vehicles/,
+# experiments/, test data): the source tree unless set. tests/mutate.sh builds a mutated copy of
+# the sources with it set to the original tree, so that the copy's compile commands are the
+# original's and every file it does not mutate comes from ccache.
+set(VBI_SOURCE_DIR "${CMAKE_SOURCE_DIR}" CACHE PATH "tree holding the data files the tests read")
 set(VBI_LAYERS "")
 function(vbi_layer name)
   set(allowed ${name})
@@ -91,7 +96,7 @@ function(vbi_layer name)
   add_library(vbi_${name} STATIC ${srcs})
   target_include_directories(vbi_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
   target_compile_options(vbi_${name} PRIVATE -Wall -Wextra)
-  target_compile_definitions(vbi_${name} PUBLIC VBI_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(vbi_${name} PUBLIC VBI_SOURCE_DIR="${VBI_SOURCE_DIR}")
   foreach(d ${ARGN})
     target_link_libraries(vbi_${name} PUBLIC vbi_${d})
   endforeach()
