@@ -2,11 +2,15 @@
 // 30 mph against the synthetic record with hidden leaf friction), its outputs (overlay that
 // `vbi run` accepts, diagnosis.json fields), and a malformed measured file leaving no output.
 #include "vbi/diagnose/diagnose.hpp"
+#include "vbi/diagnose/fit.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -46,6 +50,25 @@ TEST(Diagnose, ShippedDemonstrationNamesSuspensionFriction) {
   EXPECT_NEAR(named.fit.x[0], 0.08, 2 * named.fit.sigma[0]);
   EXPECT_NEAR(named.fit.x[1], 0.05 * 0.0254, 2 * named.fit.sigma[1]);
   EXPECT_LT(d.final_nrmse, 0.035);
+  // Every candidate's σ is the documented one (docs/diagnose.md, step 3): σ² = σ_noise² +
+  // σ_model², σ_noise from its own residual inflated by κ = N/N_eff of that residual, σ_model =
+  // ε/‖J_j‖_rms. The unnamed candidates leave a smooth misfit: κ ≫ 1.
+  double largest_kappa = 0;
+  for (const auto& c : d.candidates) {
+    if (!c.error.empty() || c.fit.x.empty()) continue;
+    const double kappa = d.samples / std::max(1.0, c.n_eff);
+    const std::vector<double> noise = StandardUncertainty(c.fit.jacobian, c.fit.residual, kappa);
+    for (std::size_t j = 0; j < c.fit.x.size(); ++j) {
+      double jj = 0;
+      for (double v : c.fit.jacobian[j]) jj += v * v;
+      const double model = DiagnoseOptions{}.model_form_nrmse / std::sqrt(jj / d.samples);
+      EXPECT_NEAR(c.fit.sigma[j], std::hypot(noise[j], model), 1e-9 * c.fit.sigma[j]) << c.effect.description;
+    }
+    if (&c != &named) largest_kappa = std::max(largest_kappa, kappa);
+  }
+  std::printf("demonstration: N = %.0f, N_eff = %.0f; largest N/N_eff of another candidate %.1f\n", d.samples,
+              d.effective_samples, largest_kappa);
+  EXPECT_GT(largest_kappa, 4.0);
 
   const fs::path out = fs::temp_directory_path() / fmt::format("vbi_diagnose_test_{}", ::getpid());
   {
