@@ -33,6 +33,7 @@ impact-csa-axles | src/vbi/report/impact.cpp | axles >= 3 ? 0.25 | axles > 3 ? 0
 impact-en-dphi-fat | src/vbi/report/impact.cpp | (dphi_fat = 1.3)", 1.30 - 1.0} | (dphi_fat = 1.3)", 1.30} | unit_report_impact_test | ^unit/report/Impact
 impact-lrfd-fatigue | src/vbi/report/impact.cpp | "AASHTO LRFD Table 3.6.2.1-1 fatigue and fracture", 0.15} | "AASHTO LRFD Table 3.6.2.1-1 fatigue and fracture", 0.33} | unit_report_impact_test | ^unit/report/Impact
 fit-inflation | src/vbi/diagnose/fit.cpp | lu.inverse() * s2 * std::max(1.0, inflation) | lu.inverse() * s2 | unit_diagnose_criterion_test | ^unit/diagnose/(StandardUncertainty|FitBounded)
+diagnose-inflation-call | src/vbi/diagnose/diagnose.cpp | StandardUncertainty(co.fit.jacobian, co.fit.residual, kept / std::max(1.0, co.n_eff)) | StandardUncertainty(co.fit.jacobian, co.fit.residual, 1.0) | unit_diagnose_diagnose_test | ^unit/diagnose/Diagnose\.ShippedDemonstration
 fit-residual-dof | src/vbi/diagnose/fit.cpp | 2 * HalfSumSq(r) / (n - np) | 2 * HalfSumSq(r) / n | unit_diagnose_criterion_test | ^unit/diagnose/(StandardUncertainty|FitBounded)
 bic-ln-n | src/vbi/diagnose/criterion.cpp | parameters * std::log(std::max(n_eff, 2.0)) | parameters * std::log(std::max(n, 2.0)) | unit_diagnose_criterion_test | ^unit/diagnose/(Bic|NameEffect)
 tau-half | src/vbi/diagnose/criterion.cpp | tau += 2 * rho; | tau += rho; | unit_diagnose_criterion_test | ^unit/diagnose/(CorrelationLength|StandardUncertainty)
@@ -45,6 +46,9 @@ iso-class-bound | src/vbi/road/iso8608.cpp | : mean * 2.0}; | : mean * 4.0}; | v
 iso-n0 | src/vbi/road/iso8608.cpp | return gd_n0 * std::pow(n / kIsoN0, -waviness); | return gd_n0 * std::pow(n, -waviness); | verification_iso8608_test | ^verification/Iso8608
 iri-base | src/vbi/road/iri.cpp | std::max(1.0, std::round(kIriBaseLength / dx)) | std::max(1.0, std::round(kIriBaseLength / dx) + 1.0) | verification_iri_test | ^verification/Iri
 fe-consistent-mass | src/vbi/bridge/fe_girder.cpp | me *= el.m * h / 420.0; | me *= el.m * h / 402.0; | unit_bridge_fe_girder_test | ^unit/bridge/bridge_FeGirder
+newmark-a3 | src/vbi/integrate/newmark_crossing.cpp | a3 = 1.0 / (2.0 * beta) - 1.0; | a3 = 1.0 / beta - 1.0; | verification_quarter_car_test verification_energy_test | ^verification/(quarter_car|energy)\.
+newmark-a5 | src/vbi/integrate/newmark_crossing.cpp | a5 = dt / 2.0 * (gamma / beta - 2.0); | a5 = dt * (gamma / beta - 2.0); | verification_quarter_car_test verification_energy_test | ^verification/(quarter_car|energy)\.
+girder-load-fraction | src/vbi/coupling/crossing.cpp | c_.load_fraction * contact::GirderForce( | contact::GirderForce( | verification_coupling_modes_test | ^verification/coupling_modes\.
 EOF
 )
 
