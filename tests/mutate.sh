@@ -48,7 +48,7 @@ iri-base | src/vbi/road/iri.cpp | std::max(1.0, std::round(kIriBaseLength / dx))
 fe-consistent-mass | src/vbi/bridge/fe_girder.cpp | me *= el.m * h / 420.0; | me *= el.m * h / 402.0; | unit_bridge_fe_girder_test | ^unit/bridge/bridge_FeGirder
 newmark-a3 | src/vbi/integrate/newmark_crossing.cpp | a3 = 1.0 / (2.0 * beta) - 1.0; | a3 = 1.0 / beta - 1.0; | verification_quarter_car_test verification_energy_test | ^verification/(quarter_car|energy)\.
 newmark-a5 | src/vbi/integrate/newmark_crossing.cpp | a5 = dt / 2.0 * (gamma / beta - 2.0); | a5 = dt * (gamma / beta - 2.0); | verification_quarter_car_test verification_energy_test | ^verification/(quarter_car|energy)\.
-girder-load-fraction | src/vbi/coupling/crossing.cpp | c_.load_fraction * contact::GirderForce( | contact::GirderForce( | verification_coupling_modes_test | ^verification/coupling_modes\.
+girder-load-fraction | src/vbi/coupling/crossing.cpp | c_.load_fraction * contact::GirderForce( | contact::GirderForce( | verification_coupling_modes_test verification_section_forces_test regression_brushy_creek_regression_test | ^verification/(coupling_modes|SectionForces)\.|^regression/BrushyCreekRegression
 EOF
 )
 
