@@ -37,6 +37,7 @@ diagnose-inflation-call | src/vbi/diagnose/diagnose.cpp | StandardUncertainty(co
 fit-residual-dof | src/vbi/diagnose/fit.cpp | 2 * HalfSumSq(r) / (n - np) | 2 * HalfSumSq(r) / n | unit_diagnose_criterion_test | ^unit/diagnose/(StandardUncertainty|FitBounded)
 bic-ln-n | src/vbi/diagnose/criterion.cpp | parameters * std::log(std::max(n_eff, 2.0)) | parameters * std::log(std::max(n, 2.0)) | unit_diagnose_criterion_test | ^unit/diagnose/(Bic|NameEffect)
 tau-half | src/vbi/diagnose/criterion.cpp | tau += 2 * rho; | tau += rho; | unit_diagnose_criterion_test | ^unit/diagnose/(CorrelationLength|StandardUncertainty)
+naming-relative-floor | src/vbi/diagnose/criterion.cpp | d.improvement < o.floor_relative * base) | d.improvement < o.floor_relative) | unit_diagnose_criterion_test | ^unit/diagnose/NameEffect
 naming-delta-bic | src/vbi/diagnose/criterion.cpp | if (dbic < o.min_delta_bic) { | if (dbic < 0.5 * o.min_delta_bic) { | unit_diagnose_criterion_test | ^unit/diagnose/NameEffect
 coulomb-slip-force | src/vbi/integrate/link_law_step.cpp | fixed(mode * link.friction.force); | fixed(0.5 * mode * link.friction.force); | verification_link_laws_test | ^verification/CoulombFriction
 coulomb-stick-limit | src/vbi/integrate/link_law_step.cpp | std::abs(F_(j)) > Fc * (1 + kForceRelTol) | std::abs(F_(j)) > 2 * Fc * (1 + kForceRelTol) | verification_link_laws_test | ^verification/CoulombFriction

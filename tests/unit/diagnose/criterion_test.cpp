@@ -94,6 +94,15 @@ TEST(NameEffect, RelativeFloorGuardsLargeBaselines) {
   EXPECT_EQ(s[NameEffect(s, 0, 1000, 100).named].name, "none");
 }
 
+// The relative floor is a share of the baseline: on a small baseline (0.10) an improvement of
+// 0.03 passes both floors (0.03 ≥ 0.02 and ≥ 0.15 × 0.10 = 0.015) and is named.
+TEST(NameEffect, RelativeFloorIsAShareOfTheBaseline) {
+  auto s = Scores(0.10, 0.07, 0.095);
+  const NamingDecision d = NameEffect(s, 0, 10000, 1000);
+  EXPECT_EQ(s[d.named].name, "a") << d.reason;
+  EXPECT_NEAR(d.improvement, 0.10 - 0.07, 1e-12);
+}
+
 TEST(NameEffect, WeakEvidenceIsNone) {
   // Large improvement but only 3 effective samples: ΔBIC = 3 ln(0.4²/0.3²) − ln 3 < 10.
   auto s = Scores(0.40, 0.30, 0.39);
