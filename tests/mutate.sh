@@ -39,8 +39,8 @@ bic-ln-n | src/vbi/diagnose/criterion.cpp | parameters * std::log(std::max(n_eff
 tau-half | src/vbi/diagnose/criterion.cpp | tau += 2 * rho; | tau += rho; | unit_diagnose_criterion_test | ^unit/diagnose/(CorrelationLength|StandardUncertainty)
 naming-relative-floor | src/vbi/diagnose/criterion.cpp | d.improvement < o.floor_relative * base) | d.improvement < o.floor_relative) | unit_diagnose_criterion_test | ^unit/diagnose/NameEffect
 naming-delta-bic | src/vbi/diagnose/criterion.cpp | if (dbic < o.min_delta_bic) { | if (dbic < 0.5 * o.min_delta_bic) { | unit_diagnose_criterion_test | ^unit/diagnose/NameEffect
-coulomb-slip-force | src/vbi/integrate/link_law_step.cpp | fixed(mode * link.friction.force); | fixed(0.5 * mode * link.friction.force); | verification_link_laws_test | ^verification/CoulombFriction
-coulomb-stick-limit | src/vbi/integrate/link_law_step.cpp | std::abs(F_(j)) > Fc * (1 + kForceRelTol) | std::abs(F_(j)) > 2 * Fc * (1 + kForceRelTol) | verification_link_laws_test | ^verification/CoulombFriction
+coulomb-slip-force | src/vbi/vehicle/law_coulomb.cpp | return {LawStepRow::Type::kFixed, m.mode * Fc_}; | return {LawStepRow::Type::kFixed, 0.5 * m.mode * Fc_}; | verification_link_laws_test | ^verification/CoulombFriction
+coulomb-stick-limit | src/vbi/vehicle/law_coulomb.cpp | std::abs(F) > Fc_ * (1 + kForceRelTol) | std::abs(F) > 2 * Fc_ * (1 + kForceRelTol) | verification_link_laws_test | ^verification/CoulombFriction
 nrmse-over-std | src/vbi/compare/metrics.cpp | c.rms_residual / c.rms_measured : NAN; | c.rms_residual / std::sqrt(var_m) : NAN; | unit_compare_alignment_test | ^unit/compare/Metrics
 nrmse-overall | src/vbi/compare/metrics.cpp | out.nrmse = n ? std::sqrt(sum / n) : NAN; | out.nrmse = n ? std::sqrt(sum) / n : NAN; | unit_compare_alignment_test | ^unit/compare/Metrics
 iso-class-bound | src/vbi/road/iso8608.cpp | : mean * 2.0}; | : mean * 4.0}; | verification_iso8608_test | ^verification/Iso8608

@@ -111,6 +111,29 @@ class StructureStepper {
   Eigen::MatrixXd kinv_;
 };
 
+// Load points: the distinct deck points of the tyres (vehicle station, lateral offset). Tyres
+// share a point's shape row only where the structure's response is the same for them: at one
+// point, or at one station of a structure that does not vary across the deck (a line girder,
+// where a left/right pair is one point).
+struct LoadPoints {
+  std::vector<double> x, y;  // per point: vehicle station, deck offset (0 when it does not matter)
+  std::vector<int> of;       // per tyre: its point
+  explicit LoadPoints(const Crossing& c) {
+    const bool across = c.bridge->varies_across();
+    for (int i = 0; i < c.vehicle->ntyres(); ++i) {
+      const double xi = c.vehicle->tyres()[static_cast<std::size_t>(i)].point.x;
+      const double yi = across ? c.TyreOffset(i) : 0.0;
+      std::size_t p = 0;
+      while (p < x.size() && !(x[p] == xi && y[p] == yi)) ++p;
+      of.push_back(static_cast<int>(p));
+      if (p == x.size()) {
+        x.push_back(xi);
+        y.push_back(yi);
+      }
+    }
+  }
+};
+
 }  // namespace
 
 double MaxCircularFrequency(const Structure& s) {
@@ -181,24 +204,10 @@ TimeHistory RunNewmark(const Crossing& c, const NewmarkOptions& opt, RunSummary*
   Eigen::VectorXd z(nt), zs(nt);
   Eigen::MatrixXd A(nt, nt);
   std::vector<char> active(static_cast<std::size_t>(nt), 1);
-  // Load points: the distinct deck points of the tyres (vehicle station, lateral offset). Tyres
-  // share a point's shape row only where the structure's response is the same for them: at one
-  // point, or at one station of a structure that does not vary across the deck (a line girder,
-  // where a left/right pair is one point).
-  std::vector<double> point_x, point_y;
-  std::vector<int> point_of(static_cast<std::size_t>(nt));
-  const bool across = br.varies_across();
-  for (int i = 0; i < nt; ++i) {
-    const double x = veh.tyres()[static_cast<std::size_t>(i)].point.x;
-    const double y = across ? c.TyreOffset(i) : 0.0;
-    std::size_t p = 0;
-    while (p < point_x.size() && !(point_x[p] == x && point_y[p] == y)) ++p;
-    point_of[static_cast<std::size_t>(i)] = static_cast<int>(p);
-    if (p == point_x.size()) {
-      point_x.push_back(x);
-      point_y.push_back(y);
-    }
-  }
+  const LoadPoints points(c);
+  const std::vector<double>& point_x = points.x;
+  const std::vector<double>& point_y = points.y;
+  const std::vector<int>& point_of = points.of;
   const int np = static_cast<int>(point_x.size());
   std::vector<ShapeRow> rows(static_cast<std::size_t>(np));
   std::vector<Eigen::VectorXd> resp(static_cast<std::size_t>(np), Eigen::VectorXd::Zero(br.ndof()));
