@@ -58,6 +58,7 @@ class FeGirder : public Structure {
   /// x is clamped into [0, length()] to find the element; off the deck (x < 0 or
   /// x > length()) all weights are zero: no deflection, no slope. O(log spans).
   void Shape(double x, double y, ShapeRow& row) const override;
+  std::unique_ptr<GirderResponses> Responses(std::vector<ResponseSection> sections) const override;
   /// "FE, 30 elements, 58 dof, Rayleigh 2 % at 5.55 and 9.27 Hz".
   std::string Describe() const override;
 

@@ -47,16 +47,24 @@ std::vector<ResponseSection> DefaultSections(const std::vector<double>& s) {
   return out;
 }
 
-bool GirderResponses::Supports(const Structure& s) {
-  return dynamic_cast<const FeGirder*>(&s) != nullptr || dynamic_cast<const ModalBridge*>(&s) != nullptr;
+std::unique_ptr<GirderResponses> Structure::Responses(std::vector<ResponseSection>) const {
+  return nullptr;  // a structure recovers no section forces unless it says it can
 }
 
-GirderResponses::GirderResponses(const Structure& s, std::vector<ResponseSection> sections)
-    : s_(s), sections_(std::move(sections)) {
-  fe_ = dynamic_cast<const FeGirder*>(&s);
-  modal_ = dynamic_cast<const ModalBridge*>(&s);
-  if (modal_) fe_ = &modal_->fe();
-  VBI_CHECK(fe_ != nullptr, "GirderResponses needs an FE girder or its modal reduction");
+std::unique_ptr<GirderResponses> FeGirder::Responses(std::vector<ResponseSection> sections) const {
+  return std::make_unique<GirderResponses>(*this, nullptr, std::move(sections));
+}
+
+std::unique_ptr<GirderResponses> ModalBridge::Responses(std::vector<ResponseSection> sections) const {
+  return std::make_unique<GirderResponses>(fe(), this, std::move(sections));
+}
+
+GirderResponses::GirderResponses(const FeGirder& fe, const ModalBridge* modal,
+                                 std::vector<ResponseSection> sections)
+    : s_(modal ? static_cast<const Structure&>(*modal) : fe), sections_(std::move(sections)) {
+  fe_ = &fe;
+  modal_ = modal;
+  VBI_CHECK(!modal || &modal->fe() == &fe, "GirderResponses: the modes are of another girder");
   const double L = fe_->length();
   const std::vector<double>& sup = fe_->support_stations();
   support_names_ = SupportNames(static_cast<int>(sup.size()));

@@ -75,10 +75,12 @@ struct GirderResponseValues {
 /// Recovery of section forces and reactions for an FeGirder or a ModalBridge.
 class GirderResponses {
  public:
-  /// Throws InputError if a section is off the deck or two sections share a name.
-  GirderResponses(const Structure& s, std::vector<ResponseSection> sections);
-  /// True when `s` is a girder this class can recover (FeGirder or ModalBridge).
-  static bool Supports(const Structure& s);
+  /// Recovery on an FE girder, or (modal non-null) on the modal form of it. Throws InputError
+  /// if a section is off the deck or two sections share a name. Usually made by the structure
+  /// itself: Structure::Responses.
+  GirderResponses(const FeGirder& fe, const ModalBridge* modal, std::vector<ResponseSection> sections);
+  GirderResponses(const FeGirder& fe, std::vector<ResponseSection> sections)
+      : GirderResponses(fe, nullptr, std::move(sections)) {}
 
   const std::vector<ResponseSection>& sections() const { return sections_; }
   const std::vector<std::string>& support_names() const { return support_names_; }

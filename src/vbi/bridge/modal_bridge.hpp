@@ -44,6 +44,8 @@ class ModalBridge : public Structure {
   /// idx = 0..n−1, N[k] = φ_k(x), dN[k] = φ_k'(x). O(n + log spans), no allocation once
   /// the row has n entries. Off the deck (x < 0 or x > length()) all weights are zero.
   void Shape(double x, double y, ShapeRow& row) const override;
+  /// Mode-acceleration recovery on the FE girder the modes were taken from.
+  std::unique_ptr<GirderResponses> Responses(std::vector<ResponseSection> sections) const override;
   /// "modal, 10 modes (5.55–48.7 Hz) of FE, 30 elements, 58 dof, Rayleigh 2 % at ...".
   std::string Describe() const override;
 

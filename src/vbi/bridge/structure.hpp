@@ -9,6 +9,7 @@
 // say so with varies_across().
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@
 #include <Eigen/Sparse>
 
 namespace vbi {
+
+class GirderResponses;   // bridge/girder_responses.hpp
+struct ResponseSection;  // bridge/girder_responses.hpp
 
 /// Shape functions of the deflection at one station: w = Σ N[k] u[idx[k]], w' = Σ dN[k] u[idx[k]].
 /// Only the non-zero entries are stored (4 for a Hermite beam element, n for n modes).
@@ -50,6 +54,11 @@ class Structure {
   virtual bool varies_across() const { return false; }
   /// Short description for reports ("FE, 30 elements, 58 dof", "modal, 10 modes").
   virtual std::string Describe() const = 0;
+  /// Section forces, reactions and deck accelerations at `sections` (bridge/
+  /// girder_responses.hpp), if this structure can recover them; null when it cannot (no
+  /// response channels are then recorded). A declared capability: no caller asks which class a
+  /// structure is. Throws InputError for a section off the deck or a repeated name.
+  virtual std::unique_ptr<GirderResponses> Responses(std::vector<ResponseSection> sections) const;
 };
 
 /// Largest model a dense O(n³) solve or a dense n × n matrix is formed for (a dense

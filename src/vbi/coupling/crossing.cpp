@@ -123,7 +123,8 @@ CrossingRecorder::CrossingRecorder(const Crossing& c) : c_(c) {
     std::vector<ResponseSection> gs;
     for (std::size_t g = 0; g < c.gauge_names.size(); ++g) gs.push_back({c.gauge_names[g], c.gauge_stations[g]});
     for (const auto& sec : resp_->sections()) gs.push_back(sec);  // gauges, then sections
-    gauge_resp_ = std::make_unique<GirderResponses>(*c.bridge, gs);
+    gauge_resp_ = c.bridge->Responses(gs);
+    VBI_CHECK(gauge_resp_ != nullptr, "recorder: responses asked of a structure without them");
     for (const auto& g : c.gauge_names) {
       h_.Add(g + "_moment", OutQty::kMoment);
       h_.Add(g + "_shear", OutQty::kLargeForce);

@@ -67,7 +67,9 @@ ResponseMetrics ComputeResponseMetrics(const Crossing& c, const TimeHistory& h) 
   std::vector<ResponseSection> locs;
   for (std::size_t g = 0; g < c.gauge_names.size(); ++g) locs.push_back({c.gauge_names[g], c.gauge_stations[g]});
   for (const auto& s : c.responses->sections()) locs.push_back(s);
-  const GirderResponses rec(*c.bridge, locs);
+  const std::unique_ptr<GirderResponses> recovery = c.bridge->Responses(locs);
+  VBI_CHECK(recovery != nullptr, "ComputeResponseMetrics: the structure recovers no section forces");
+  const GirderResponses& rec = *recovery;
   const std::size_t ng = c.gauge_names.size();
 
   std::vector<Track> tr;
