@@ -1,4 +1,4 @@
-// output.hpp — an output folder that appears whole or not at all, and never costs data.
+// output.hpp — an output folder or file that appears whole or not at all, and never costs data.
 //
 // Files are written into a hidden staging folder beside the target (".NAME.partial-PID-X");
 // Commit() puts it in place. If the run fails (exception, destructor without Commit), the
@@ -26,6 +26,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace vbi {
 
@@ -52,7 +53,6 @@ class OutputDir {
   const std::filesystem::path& staging() const { return staging_; }
 
  private:
-  void Lock();
   void CleanStale();
   void CheckReplaceable() const;
 
@@ -60,6 +60,43 @@ class OutputDir {
   std::filesystem::path target_, staging_, lock_path_;
   bool force_ = false;
   bool committed_ = false;
+  int lock_fd_ = -1;
+};
+
+/// A single output file under the same rules as an output folder (docs/architecture.md,
+/// "Output files"): the text is written to a unique staging file ".NAME.partial-PID-X" beside
+/// the target (created exclusively), and Commit() renames it onto the target.
+/// - Exclusive: the lock ".NAME.lock" beside the target is held from construction to
+///   destruction; a second vbi process writing the same file fails at once (InputError).
+/// - A new target is created exclusively: if something appeared at the path meanwhile, Commit()
+///   refuses instead of replacing it.
+/// - An existing target is an error unless `force`; with `force` it is replaced only if it is a
+///   regular file that vbi wrote: it begins with `signature` (the command's first line), or is
+///   empty. A folder, a device, a symbolic link, a FIFO, or a file of other content is refused.
+/// - Never an input: a target that is the same file as one of `inputs` is refused.
+/// - On failure (exception, destruction without Commit) the staging file is removed; staging
+///   files of killed runs for the same target are removed under the lock.
+class OutputFile {
+ public:
+  OutputFile(std::filesystem::path target, bool force, std::string signature,
+             const std::vector<std::filesystem::path>& inputs = {});
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  /// Writes `text` into the staging file (replacing what was written before); throws on failure.
+  void Write(const std::string& text) const;
+  /// Renames the staging file onto the target.
+  void Commit();
+  const std::filesystem::path& target() const { return target_; }
+  const std::filesystem::path& staging() const { return staging_; }
+
+ private:
+  void CheckReplaceable() const;
+
+  std::string shown_, signature_;
+  std::filesystem::path target_, staging_, lock_path_;
+  bool force_ = false, existed_ = false, committed_ = false;
   int lock_fd_ = -1;
 };
 

@@ -1,8 +1,10 @@
 // output_test.cpp — OutputDir: normalised targets, atomic and exclusive replacement, the
 // marker rule, recovery after a kill between the two renames, stale staging folders, and
-// unwritable places as input errors.
+// unwritable places as input errors. OutputFile: the same rules for a single output file
+// (only a regular file that begins with the command's signature is replaced, never an input).
 #include "vbi/core/output.hpp"
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using vbi::InputError;
 using vbi::OutputDir;
+using vbi::OutputFile;
 
 std::string ReadAll(const fs::path& p) {
   std::ifstream in(p);
@@ -169,6 +172,116 @@ TEST(core_OutputDir, KillBetweenTheRenamesLosesNothingAndStaleStagingIsCleaned) 
   // ... and with --force it is replaced.
   WriteOutput(s.root / "out", true, "new\n");
   EXPECT_EQ(ReadAll(s.root / "out/result.txt"), "new\n");
+}
+
+// ------------------------------------------------------------------------------ OutputFile
+
+constexpr const char* kSig = "# made by vbi test";
+
+void WriteFile(const fs::path& target, bool force, const std::string& text,
+               const std::vector<fs::path>& inputs = {}) {
+  OutputFile out(target, force, kSig, inputs);
+  out.Write(std::string(kSig) + "\n" + text);
+  out.Commit();
+}
+
+TEST(core_OutputFile, NewFileThenOnlyWithForceAndOnlyIfVbiWroteIt) {
+  Scratch s;
+  WriteFile(s.root / "sub/r.csv", false, "1\n");  // the folder is created
+  EXPECT_EQ(ReadAll(s.root / "sub/r.csv"), std::string(kSig) + "\n1\n");
+  EXPECT_NE(ErrorOf([&] { WriteFile(s.root / "sub/r.csv", false, "2\n"); }).find("exists; use --force"),
+            std::string::npos);
+  WriteFile(s.root / "sub/r.csv", true, "3\n");
+  EXPECT_EQ(ReadAll(s.root / "sub/r.csv"), std::string(kSig) + "\n3\n");
+  // A file vbi did not write, even with --force: kept.
+  std::ofstream(s.root / "thesis.tex") << "years of work\n";
+  const std::string e = ErrorOf([&] { WriteFile(s.root / "thesis.tex", true, "x"); });
+  EXPECT_NE(e.find("not a file this vbi command wrote"), std::string::npos) << e;
+  EXPECT_EQ(ReadAll(s.root / "thesis.tex"), "years of work\n");
+  // An empty file holds nothing to lose.
+  std::ofstream(s.root / "empty.csv").close();
+  WriteFile(s.root / "empty.csv", true, "4\n");
+  EXPECT_EQ(ReadAll(s.root / "empty.csv"), std::string(kSig) + "\n4\n");
+  EXPECT_TRUE(s.Hidden().empty()) << fmt::format("{}", fmt::join(s.Hidden(), " "));
+}
+
+TEST(core_OutputFile, FoldersDevicesFifosLinksAndInputsAreRefused) {
+  Scratch s;
+  fs::create_directories(s.root / "dir");
+  EXPECT_NE(ErrorOf([&] { WriteFile(s.root / "dir", true, "x"); }).find("is a folder, not a file"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { WriteFile(fs::path((s.root / "new").string() + "/"), true, "x"); }).find("names a folder"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf([&] { WriteFile("", true, "x"); }).find("empty path"), std::string::npos);
+  ASSERT_EQ(::mkfifo((s.root / "fifo").c_str(), 0600), 0);
+  EXPECT_NE(ErrorOf([&] { WriteFile(s.root / "fifo", true, "x"); }).find("not a regular file"), std::string::npos);
+  EXPECT_TRUE(fs::is_fifo(s.root / "fifo"));
+  // A link to a device is resolved: the device is refused and stays one.
+  fs::create_symlink("/dev/null", s.root / "null");
+  EXPECT_NE(ErrorOf([&] { WriteFile(s.root / "null", true, "x"); }).find("not a regular file"), std::string::npos);
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  // An input of the command, even one vbi wrote.
+  WriteFile(s.root / "in.csv", false, "input\n");
+  EXPECT_NE(ErrorOf([&] { WriteFile(s.root / "./in.csv", true, "x", {s.root / "in.csv"}); })
+                .find("is an input of this command"),
+            std::string::npos);
+  EXPECT_EQ(ReadAll(s.root / "in.csv"), std::string(kSig) + "\ninput\n");
+  // Places that cannot be created.
+  for (const fs::path p : {fs::path("/dev/null/x"), fs::path("/proc/vbi_x"), s.root / "in.csv/x"})
+    EXPECT_NE(ErrorOf([&] { WriteFile(p, true, "x"); }), "(no InputError)") << p;
+  EXPECT_TRUE(s.Hidden().empty()) << fmt::format("{}", fmt::join(s.Hidden(), " "));
+}
+
+TEST(core_OutputFile, AUsersTmpFileIsNotTouchedAndAFailureLeavesNothing) {
+  Scratch s;
+  std::ofstream(s.root / "r.csv.tmp") << "mine\n";
+  WriteFile(s.root / "r.csv", false, "1\n");
+  EXPECT_EQ(ReadAll(s.root / "r.csv.tmp"), "mine\n");
+  {
+    OutputFile out(s.root / "r2.csv", false, kSig);
+    out.Write("half");
+    EXPECT_TRUE(fs::exists(out.staging()));
+  }  // destroyed without Commit: a failed command
+  EXPECT_FALSE(fs::exists(s.root / "r2.csv"));
+  EXPECT_TRUE(s.Hidden().empty()) << fmt::format("{}", fmt::join(s.Hidden(), " "));
+}
+
+TEST(core_OutputFile, SecondWriterFailsAndAFileThatAppearsIsNotReplaced) {
+  Scratch s;
+  std::string e;
+  {
+    OutputFile first(s.root / "r.csv", false, kSig);
+    const pid_t child = ::fork();
+    if (child == 0) {
+      try {
+        OutputFile second(s.root / "r.csv", false, kSig);
+        ::_exit(0);
+      } catch (const InputError& x) {
+        std::ofstream(s.root / "child.txt") << x.what();
+        ::_exit(2);
+      }
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    e = ReadAll(s.root / "child.txt");
+    // Something else creates the file while the first computes: it is kept.
+    std::ofstream(s.root / "r.csv") << "someone else's\n";
+    first.Write("mine");
+    EXPECT_NE(ErrorOf([&] { first.Commit(); }).find("exists; use --force"), std::string::npos);
+  }
+  EXPECT_NE(e.find(fmt::format("another vbi process (PID {}) is writing this output file", ::getpid())),
+            std::string::npos) << e;
+  EXPECT_EQ(ReadAll(s.root / "r.csv"), "someone else's\n");
+  fs::remove(s.root / "child.txt");
+  EXPECT_TRUE(s.Hidden().empty()) << fmt::format("{}", fmt::join(s.Hidden(), " "));
+}
+
+TEST(core_OutputFile, AKilledRunsStagingFileIsRemovedByTheNextOne) {
+  Scratch s;
+  std::ofstream(s.root / ".r.csv.partial-99999-deadbeef") << std::string(1000, 'x');
+  std::ofstream(s.root / ".r.csv.lock") << "99999\n";
+  WriteFile(s.root / "r.csv", false, "1\n");
+  EXPECT_TRUE(s.Hidden().empty()) << fmt::format("{}", fmt::join(s.Hidden(), " "));
 }
 
 }  // namespace
