@@ -9,6 +9,7 @@
 #include "vbi/core/config.hpp"
 #include "vbi/core/estimates.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/names.hpp"
 #include "vbi/core/units.hpp"
 
 namespace vbi {
@@ -126,7 +127,7 @@ BridgeSpec ReadBridge(const ConfigTable& root) {
   for (const ConfigTable& t : root.Tables("gauge")) {
     GaugeSpec g;
     g.name = t.String("name");
-    if (t.Has("name") && g.name.empty()) t.Error("name", "must not be empty");
+    if (t.Has("name")) CheckName(t, "name", g.name);
     if (!g.name.empty() && !names.insert(g.name).second)
       t.Error("name", "another gauge has this name");
     g.station = t.Quantity("station", dim::kLength, Check::kNonNegative);
@@ -138,7 +139,7 @@ BridgeSpec ReadBridge(const ConfigTable& root) {
   // Response sections: named (unique among sections and gauges), on the deck.
   for (const ConfigTable& t : root.Tables("section")) {
     const std::string name = t.String("name");
-    if (name.empty()) t.Error("name", "must not be empty");
+    if (!NameProblem(name).empty()) CheckName(t, "name", name);
     else if (!names.insert(name).second) t.Error("name", "another gauge or section has this name");
     const double x = t.Quantity("station", dim::kLength, Check::kNonNegative);
     if (std::isfinite(L) && std::isfinite(x) && x > L * (1.0 + 1e-12))
@@ -200,7 +201,7 @@ void ValidateBridge(const BridgeSpec& b) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < b.gauges.size(); ++i) {
     const GaugeSpec& g = b.gauges[i];
-    if (g.name.empty()) bad(fmt::format("gauge[{}].name", i), "must not be empty");
+    if (const std::string p = NameProblem(g.name); !p.empty()) bad(fmt::format("gauge[{}].name", i), p);
     if (!names.insert(g.name).second)
       bad(fmt::format("gauge[{}].name = \"{}\"", i, g.name), "another gauge has this name");
     if (!(g.station >= 0.0 && g.station <= L * (1.0 + 1e-12)))

@@ -12,6 +12,7 @@
 #include "vbi/core/config.hpp"
 #include "vbi/core/estimates.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/names.hpp"
 #include "vbi/core/output_units.hpp"
 #include "vbi/core/units.hpp"
 
@@ -22,28 +23,6 @@ const std::vector<std::string> kCouplings = {"coupled", "one-way", "forces-only"
 const std::vector<std::string> kMetrics = {"peak_wheel_force_ratio", "peak_deflection_in",
                                            "first_frequency_hz", "peak_force_change_pct",
                                            "peak_axle_frame_in", "peak_deck_force_ratio"};
-
-// Names that become parts of output paths (the default output folder out/<experiment>,
-// runs/<run>.csv, <run>_forces.svg, ...): letters, digits and _ - . + only, not starting
-// with a dot, without "..", so a name can never leave the output folder, hide a file or
-// break a plot script. Empty when `name` is safe, else the rule it breaks.
-std::string NameProblem(std::string_view name) {
-  if (name.empty()) return "must not be empty";
-  for (char c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.' && c != '+')
-      return fmt::format("'{}' is not allowed in a name (it becomes part of output file names: use "
-                         "letters, digits and _ - . +)",
-                         c == ' ' ? std::string("space") : std::string(1, c));
-  if (name.front() == '.') return "must not start with '.' (it becomes part of output file names)";
-  if (name.find("..") != std::string_view::npos)
-    return "must not contain \"..\" (it becomes part of output file names)";
-  return {};
-}
-
-// Records a located error if the string at `key` is not a safe name.
-void CheckName(const ConfigTable& t, std::string_view key, std::string_view name) {
-  if (const std::string p = NameProblem(name); !p.empty()) t.Error(key, p);
-}
 
 ExperimentSpec Read(const ConfigDocument& doc) {
   ConfigTable root = doc.Root();

@@ -10,6 +10,7 @@
 
 #include "vbi/core/error.hpp"
 #include "vbi/core/estimates.hpp"
+#include "vbi/core/names.hpp"
 #include "vbi/vehicle/vehicle_spec.hpp"
 
 namespace vbi {
@@ -146,6 +147,7 @@ VehicleModel ReadVehicle(const ConfigTable& root) {
   for (const auto& bt : body_tables) {
     BodySpec b;
     b.name = bt.String("name");
+    if (bt.Has("name")) CheckName(bt, "name", b.name);
     if (!body_names.insert(b.name).second) bt.Error("name", "duplicate body name");
     for (const std::string& d : bt.StringArray("dofs")) {
       if (d == "bounce") b.dofs.push_back(BodyDof::kBounce);
@@ -183,6 +185,7 @@ VehicleModel ReadVehicle(const ConfigTable& root) {
   for (const auto& at : root.Tables("axle")) {
     AxleSpec a;
     a.name = at.String("name");
+    if (at.Has("name")) CheckName(at, "name", a.name);
     a.body = at.String("body");
     check_body(at, a.body, "body");
     a.position = at.Quantity("position", dim::kLength);
@@ -211,6 +214,7 @@ VehicleModel ReadVehicle(const ConfigTable& root) {
   for (const auto& tt : root.Tables("tandem")) {
     TandemSpec t;
     t.name = tt.String("name");
+    if (tt.Has("name")) CheckName(tt, "name", t.name);
     t.body = tt.String("body");
     check_body(tt, t.body, "body");
     std::vector<std::string> names = tt.StringArray("axles");
@@ -271,6 +275,7 @@ VehicleModel ReadVehicle(const ConfigTable& root) {
   for (const auto& ht : root.Tables("hitch")) {
     HitchSpec h;
     h.name = ht.String("name");
+    if (ht.Has("name")) CheckName(ht, "name", h.name);
     h.front_body = ht.String("front_body");
     h.rear_body = ht.String("rear_body");
     check_body(ht, h.front_body, "front_body");

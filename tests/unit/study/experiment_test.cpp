@@ -264,7 +264,7 @@ TEST(ExperimentNames, UnsafeNamesAreLocatedErrors) {
       {"name = \"test\"", "name = \"../x\"", "../x", "name = \"../x\": '/' is not allowed"},
       {"name = \"test\"", "name = \".hidden\"", ".hidden", "name = \".hidden\": must not start with '.'"},
       {"name = \"fast\"", "name = \"a..b\"", "a..b", "run[1].name = \"a..b\": must not contain \"..\""},
-      {"name = \"fast\"", "name = \"my run\"", "my run", "run[1].name = \"my run\": 'space' is not allowed"},
+      {"name = \"fast\"", "name = \"my run\"", "my run", "run[1].name = \"my run\": a space is not allowed"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.to);
