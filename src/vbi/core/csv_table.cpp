@@ -24,16 +24,24 @@ std::string_view Trim(std::string_view v) {
 
 }  // namespace
 
+std::string CutForMessage(std::string_view text, std::size_t max) {
+  if (text.size() <= max) return std::string(text);
+  const std::size_t head = max * 2 / 3, tail = max - head;
+  return fmt::format("{}... [{} characters cut] ...{}", text.substr(0, head), text.size() - head - tail,
+                     text.substr(text.size() - tail));
+}
+
 void CsvProblems::Add(int line, const std::string& what, int column, std::string_view column_name) {
   ++count_;
   if (msgs_.size() >= max_listed_) return;
   std::string where = fmt::format("{}:{}:", file_, line);
   if (column > 0) {
     where += fmt::format(" column {}", column);
-    if (!column_name.empty()) where += fmt::format(" \"{}\"", column_name);
+    if (!column_name.empty()) where += fmt::format(" \"{}\"", CutForMessage(column_name, 80));
     where += ":";
   }
-  msgs_.push_back(where + " " + what);
+  // The rule is at the end of `what`: a huge field in it is cut, the rule kept.
+  msgs_.push_back(where + " " + CutForMessage(what, 400));
 }
 
 void CsvProblems::AddFile(const std::string& what) {
@@ -94,7 +102,8 @@ CsvTable ParseCsvTable(std::string_view text, const std::string& name, CsvProble
   t.file = name;
   bool have_header = false;
   std::vector<std::string> fields;
-  std::size_t pos = 0;
+  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
+  std::size_t pos = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   for (int line = 1; pos <= text.size(); ++line) {
     std::size_t eol = text.find('\n', pos);
     if (eol == std::string_view::npos) eol = text.size();

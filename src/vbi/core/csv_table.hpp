@@ -88,6 +88,11 @@ struct NumericCsv {
 /// ("is empty; expected a number", ...) or "" on success.
 std::string ParseCsvNumber(std::string_view field, double& value);
 
+/// `text` as an error message shows it: whole up to `max` characters, else its start and end
+/// with the count of characters cut between ("... [104857600 characters cut] ..."), so a huge
+/// field never fills a message. Every CsvProblems message passes through it.
+std::string CutForMessage(std::string_view text, std::size_t max = 240);
+
 /// CSV text → numbers; every non-numeric, empty, NaN or infinite field is a located problem
 /// (recorded in `problems`, not thrown). Rows with a problem are left out of `data`.
 NumericCsv ParseNumericCsv(std::string_view text, const std::string& name, CsvProblems& problems);

@@ -136,14 +136,8 @@ std::optional<double> GetNumber(const Csv& csv, const CsvRow& r, const std::stri
     p.Add(r.line, fmt::format("{} is empty: must be a number ({})", col, what));
     return std::nullopt;
   }
-  double x = 0;
-  std::size_t used = 0;
-  try {
-    x = std::stod(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != v.size() || !std::isfinite(x)) {
+  double x = 0;  // decimal only: std::stod took "0x26" as 38
+  if (!ParseCsvNumber(v, x).empty()) {
     p.Add(r.line, fmt::format("{} = \"{}\": must be a number ({}){}", col, v, what,
                               allow_empty ? " or empty" : ""));
     return std::nullopt;

@@ -274,6 +274,18 @@ ProfileSamples ReadProfileCsv(const std::filesystem::path& file) {
                                        r.fields[0], prev_station, prev_line));
       continue;
     }
+    // Bounds that no road breaks (a wrong unit or a corrupt value does): beyond them the
+    // periodogram and the IRI overflow.
+    if (!(std::abs(elevation * factors[1]) <= kMaxProfileElevation)) {
+      problems.Add(r.line, fmt::format("elevation {} is beyond ±{:g} m; check the value and the column's unit",
+                                       r.fields[1], kMaxProfileElevation));
+      continue;
+    }
+    if (!(std::abs(station * factors[0]) <= kMaxProfileStation)) {
+      problems.Add(r.line, fmt::format("station {} is beyond ±{:g} m; check the value and the column's unit",
+                                       r.fields[0], kMaxProfileStation));
+      continue;
+    }
     prev_station = station;
     prev_line = r.line;
     out.s.push_back(station * factors[0]);

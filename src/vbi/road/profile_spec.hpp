@@ -144,9 +144,14 @@ struct ProfileSamples {
   std::vector<double> z;  ///< elevation [m], upward
 };
 
+/// Bounds of a measured profile's values [m] (no road breaks them; a wrong unit does).
+inline constexpr double kMaxProfileElevation = 1e4;
+inline constexpr double kMaxProfileStation = 1e7;
+
 /// Reads a measured-profile CSV (format above). Throws InputError naming the file, each bad
 /// line and what was expected (wrong column count, not a finite number, station not
-/// increasing, unknown unit or column in the header, fewer than two rows).
+/// increasing, a value beyond the bounds above, unknown unit or column in the header, fewer
+/// than two rows).
 ProfileSamples ReadProfileCsv(const std::filesystem::path& file);
 
 }  // namespace vbi

@@ -56,6 +56,20 @@ TEST(CsvTable, ProblemsNameLineAndColumn) {
   EXPECT_NE(ProblemText("# only\n").find("f.csv: no header row"), std::string::npos);
 }
 
+// A spreadsheet's UTF-8 byte-order mark is not part of the first column's name; a huge field
+// is cut in the message (its start, its end and the rule kept), hex is not a number.
+TEST(CsvTable, ByteOrderMarkHugeFieldsAndHex) {
+  CsvProblems p("f.csv");
+  const NumericCsv n = ParseNumericCsv("\xEF\xBB\xBFt_s,b\n1,2\n", "f.csv", p);
+  EXPECT_TRUE(p.empty());
+  EXPECT_EQ(n.Column("t_s"), 0);
+  const std::string t = ProblemText("a,b\n1," + std::string(10'000'000, '7') + "x\n");
+  EXPECT_LT(t.size(), 600u);
+  EXPECT_NE(t.find("characters cut"), std::string::npos) << t;
+  EXPECT_NE(t.find("is not a number"), std::string::npos) << t;
+  EXPECT_NE(ProblemText("a\n0x26\n").find("\"0x26\" is not a number"), std::string::npos);
+}
+
 TEST(CsvTable, ManyProblemsAreCounted) {
   std::string text = "a\n";
   for (int i = 0; i < 30; ++i) text += "x\n";

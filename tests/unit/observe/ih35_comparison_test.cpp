@@ -308,6 +308,17 @@ TEST(observe_Ih35Comparison, ReaderNamesFileAndLine) {
         << e;
   }
   {
+    const fs::path dir = CopyData("vbi_ih35_hex_sample");
+    // Decimal only: std::stod took "0x26" as 38.
+    ReplaceLine(dir / "observations.csv", 10, [](std::string& l) {
+      std::size_t pos = 0;
+      for (int i = 0; i < 8; ++i) pos = l.find(',', pos) + 1;
+      l.replace(pos, l.find(',', pos) - pos, "0x26");
+    });
+    const std::string e = ErrorOf(dir);
+    EXPECT_NE(e.find("observations.csv:10: L_2L = \"0x26\": must be a number"), std::string::npos) << e;
+  }
+  {
     const fs::path dir = CopyData("vbi_ih35_bad_fields");
     ReplaceLine(dir / "dynamic_component_means.csv", 5, [](std::string& l) {
       l += ",extra";
