@@ -14,9 +14,11 @@
 #include "vbi/core/output_units.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/report/impact.hpp"
+#include "option_checks.hpp"
 
 namespace vbi {
 namespace {
+namespace fs = std::filesystem;
 
 struct Args {
   std::string bridge, vehicle, out, classes = "A,B,C", speeds = "30 mph,50 mph,70 mph";
@@ -30,15 +32,7 @@ Args& A() {
   return a;
 }
 
-std::vector<std::string> Split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string x; std::getline(ss, x, ',');) {
-    const auto b = x.find_first_not_of(' '), e = x.find_last_not_of(' ');
-    if (b != std::string::npos) out.push_back(x.substr(b, e - b + 1));
-  }
-  return out;
-}
+using cli::SplitList;
 
 double Q(const std::string& opt, const std::string& text, const Dim& d) {
   Quantity q;
@@ -51,24 +45,52 @@ double Q(const std::string& opt, const std::string& text, const Dim& d) {
   return q.si;
 }
 
+// An error located in the experiment vbi impact generates from its options (a staging file the
+// user never wrote, removed on failure) is shown against the option the key comes from:
+// "<staging>/model/impact_experiment.toml:16: solver.time_step = ..." becomes
+// "--dt (solver.time_step of the generated experiment): solver.time_step = ...".
+std::string AgainstTheOptions(std::string message, const std::string& generated) {
+  static const std::pair<const char*, const char*> kOrigin[] = {
+      {"solver.time_step", "--dt"},          {"solver.output_every", "--dt"},
+      {"tyre_envelope", "--tyre-envelope"},  {"route.approach_length", "--approach"},
+      {"sweep", "--speeds"},                 {"profile", "--classes"}};
+  for (std::size_t at; (at = message.find(generated + ":")) != std::string::npos;) {
+    std::size_t end = message.find(": ", at + generated.size() + 1);
+    if (end == std::string::npos) end = message.size();
+    const std::string key = message.substr(end + 2, message.find_first_of(" =:", end + 2) - end - 2);
+    std::string origin = "the experiment vbi impact generates from its options";
+    for (const auto& [k, o] : kOrigin)
+      if (key.starts_with(k)) origin = fmt::format("{} ({} of the generated experiment)", o, key);
+    message.replace(at, end - at, origin);
+  }
+  return message;
+}
+
 }  // namespace
 
 CLI::App* AddImpactCommand(CLI::App& app) {
   Args& a = A();
   CLI::App* c = app.add_subcommand(
       "impact", "Monte Carlo of deck impact factors and girder DAFs over ISO 8608 roads, beside code values");
-  c->add_option("bridge", a.bridge, "bridge file")->required()->check(CLI::ExistingFile);
-  c->add_option("--vehicle", a.vehicle, "vehicle file")->required()->check(CLI::ExistingFile);
-  c->add_option("--out", a.out, "output folder (default out/impact_<bridge>_<vehicle>)");
-  c->add_option("--classes", a.classes, "ISO 8608 roughness classes, comma-separated (default A,B,C)");
-  c->add_option("--speeds", a.speeds, "speeds with units, comma-separated (default \"30 mph,50 mph,70 mph\")");
-  c->add_option("--samples", a.samples, "samples per class and speed (default 20)");
-  c->add_option("--seed", a.seed, "base seed (default 1)");
-  c->add_option("--scatter", a.scatter, "coefficient of variation of the vehicle parameters (default \"10 %\")");
-  c->add_option("--approach", a.approach, "rough approach before the deck (default \"60 m\")");
-  c->add_option("--tyre-envelope", a.envelope, "tyre contact length for profile averaging (default \"8 in\")");
-  c->add_option("--dt", a.dt, "Newmark time step (default \"0.5 ms\")");
-  c->add_option("--threads", a.threads, "worker threads (default all cores)");
+  c->add_option("bridge", a.bridge, "bridge file")->required()->check(cli::ExistingFile());
+  c->add_option("--vehicle", a.vehicle, "vehicle file")->required()->check(cli::ExistingFile());
+  c->add_option("--out", a.out, "output folder (default out/impact_<bridge>_<vehicle>)")->check(cli::NonEmpty("--out out/x"));
+  c->add_option("--classes", a.classes, "ISO 8608 roughness classes, comma-separated (default A,B,C)")
+      ->check(cli::List(CLI::IsMember({"A", "B", "C", "D", "E", "F", "G", "H"}), "A,B,C"));
+  c->add_option("--speeds", a.speeds, "speeds with units, comma-separated (default \"30 mph,50 mph,70 mph\")")
+      ->check(cli::List(cli::QuantityOf(dim::kVelocity, true, "30 mph"), "30 mph,50 mph"));
+  c->add_option("--samples", a.samples, "samples per class and speed (default 20)")
+      ->check(cli::Integer(1, kMaxImpactSamples, "samples per class and speed"));
+  c->add_option("--seed", a.seed, "base seed (default 1)")->check(cli::Unsigned64("base seed"));
+  c->add_option("--scatter", a.scatter, "coefficient of variation of the vehicle parameters (default \"10 %\")")
+      ->check(cli::QuantityOf(dim::kNone, false, "10 %"));
+  c->add_option("--approach", a.approach, "rough approach before the deck (default \"60 m\")")
+      ->check(cli::QuantityOf(dim::kLength, false, "60 m"));
+  c->add_option("--tyre-envelope", a.envelope, "tyre contact length for profile averaging (default \"8 in\")")
+      ->check(cli::QuantityOf(dim::kLength, false, "8 in"));
+  c->add_option("--dt", a.dt, "Newmark time step (default \"0.5 ms\")")->check(cli::QuantityOf(dim::kTime, true, "0.5 ms"));
+  c->add_option("--threads", a.threads, "worker threads (default all cores)")
+      ->check(cli::Integer(0, 4096, "worker threads; 0 = all cores"));
   c->add_option("--units", a.units, "unit system of impact.md and the plot: si or us (default: "
                                    "the system the --speeds are typed in, else the bridge file's)")
       ->check(CLI::IsMember({"si", "us"}));
@@ -82,8 +104,8 @@ int CmdImpact() {
   ImpactOptions o;
   o.bridge = a.bridge;
   o.vehicle = a.vehicle;
-  o.classes = Split(a.classes);
-  for (const auto& s : Split(a.speeds)) {
+  o.classes = SplitList(a.classes);
+  for (const auto& s : SplitList(a.speeds)) {
     o.speeds.push_back(Q("--speeds", s, dim::kVelocity));
     o.speed_texts.push_back(s);
     if (!(o.speeds.back() > 0)) throw InputError(fmt::format("--speeds \"{}\": must be > 0", s));
@@ -123,7 +145,13 @@ int CmdImpact() {
   if (!a.quiet)
     fmt::print(stderr, "vbi impact: {} samples x {} classes x {} speeds = {} crossings\n", total,
                o.classes.size(), o.speeds.size(), total * o.classes.size() * o.speeds.size());
-  const ImpactResult r = RunImpact(o, dir.File("model/impact_experiment.toml"), progress);
+  const fs::path generated = dir.File("model/impact_experiment.toml");
+  ImpactResult r;
+  try {
+    r = RunImpact(o, generated, progress);
+  } catch (const InputError& e) {
+    throw InputError(AgainstTheOptions(e.what(), generated.string()));
+  }
   WriteImpact(r, o, dir.staging());
   dir.Commit();
   int exceed = 0;

@@ -39,6 +39,7 @@
 #include "vbi/study/study.hpp"
 #include "vbi/vehicle/vehicle_file.hpp"
 #include "impact_command.hpp"
+#include "option_checks.hpp"
 #include "profile_command.hpp"
 
 namespace fs = std::filesystem;
@@ -89,16 +90,35 @@ ModelOverlay CommandLineOverlay(const std::vector<std::string>& overlay_files,
   return o;
 }
 
+// An --overlay file's `experiment = "..."` must name the experiment the command runs: an
+// overlay written for another experiment (or naming a bridge file) is refused, not ignored.
+void RequireOverlaysOf(const fs::path& experiment, const std::vector<std::string>& overlay_files) {
+  for (const auto& f : overlay_files) {
+    const fs::path named = ReadOverlayFile(f).experiment();
+    if (named.empty()) continue;
+    std::error_code ec;
+    if (fs::equivalent(named, experiment, ec)) continue;
+    throw InputError(fmt::format("--overlay {}: its experiment = \"{}\" is not the experiment this "
+                                 "command runs ({}): run `vbi run {}` for its own experiment, or remove "
+                                 "its experiment line to apply it to others",
+                                 f, named.string(), experiment.string(), f));
+  }
+}
+
 // `file` is an experiment, or an overlay file naming one: the experiment to load and the
 // overlay to apply (the file's, then the command line's).
-std::pair<fs::path, ModelOverlay> ExperimentAndOverlay(const std::string& file,
-                                                       const ModelOverlay& command_line) {
-  if (KindOf(file) != "overlay") return {file, command_line};
+std::pair<fs::path, ModelOverlay> ExperimentAndOverlay(const std::string& file, const ModelOverlay& command_line,
+                                                       const std::vector<std::string>& overlay_files) {
+  if (KindOf(file) != "overlay") {
+    RequireOverlaysOf(file, overlay_files);
+    return {file, command_line};
+  }
   ModelOverlay o = ReadOverlayFile(file);
   if (o.experiment().empty())
     throw InputError(fmt::format("{}: an overlay file to run needs experiment = \"<file>\" "
                                  "(or: vbi run EXPERIMENT.toml --overlay {})", file, file));
   fs::path experiment = o.experiment();
+  RequireOverlaysOf(experiment, overlay_files);
   o.Merge(command_line);
   return {experiment, o};
 }
@@ -201,7 +221,8 @@ int CmdVehicle(const std::string& file, const std::string& units) {
   return 0;
 }
 
-int CmdCheck(const std::vector<std::string>& files, const ModelOverlay& command_line) {
+int CmdCheck(const std::vector<std::string>& files, const ModelOverlay& command_line,
+             const std::vector<std::string>& overlay_files) {
   int bad = 0;
   for (const auto& file : files) {
     try {
@@ -209,13 +230,16 @@ int CmdCheck(const std::vector<std::string>& files, const ModelOverlay& command_
       std::string note;
       if (kind == "bridge") LoadBridgeFile(file);
       else if (kind == "vehicle") LoadVehicleFile(file);
-      else if (kind == "experiment") CheckComparisonData(LoadStudy(file, {}, command_line));
+      else if (kind == "experiment") {
+        RequireOverlaysOf(file, overlay_files);
+        CheckComparisonData(LoadStudy(file, {}, command_line));
+      }
       else if (kind == "overlay") {
         const ModelOverlay o = ReadOverlayFile(file);
         if (o.experiment().empty()) {
           note = ", names no experiment: its keys are checked when it is applied";
         } else {
-          const auto [experiment, overlay] = ExperimentAndOverlay(file, command_line);
+          const auto [experiment, overlay] = ExperimentAndOverlay(file, command_line, overlay_files);
           CheckComparisonData(LoadStudy(experiment, {}, overlay));
           note = ", applied to " + experiment.string();
         }
@@ -292,12 +316,7 @@ int CmdDiagnose(const fs::path& experiment, const ModelOverlay& overlay, const s
 }
 
 // vbi diagnose --measured-scales: the IH-35 scale readings (diagnose/ih35_diagnosis.hpp).
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> v;
-  std::stringstream ss(text);
-  for (std::string x; std::getline(ss, x, ',');) if (!x.empty()) v.push_back(x);
-  return v;
-}
+using cli::SplitList;
 int CmdDiagnoseScales(const fs::path& experiment, const ModelOverlay& overlay, const std::string& measured,
                       const std::string& fit, const std::string& validate, const std::string& classes,
                       const std::string& speeds, std::string out_dir, bool force, const StudyOverrides& o,
@@ -316,7 +335,7 @@ int CmdDiagnoseScales(const fs::path& experiment, const ModelOverlay& overlay, c
   opt.fit_roughness = roughness(fit, "--fit");
   opt.validate_roughness = roughness(validate, "--validate");
   opt.only_classes = SplitList(classes);
-  for (const auto& s : SplitList(speeds)) opt.only_speeds.push_back(std::stoi(s));
+  for (const auto& s : SplitList(speeds)) opt.only_speeds.push_back(std::stoi(s));  // checked: --speeds
   opt.only_candidates = only;
   opt.objective = objective;
   opt.overrides = o;
@@ -336,8 +355,6 @@ int CmdDiagnoseScales(const fs::path& experiment, const ModelOverlay& overlay, c
 int CmdSynthesize(const fs::path& experiment, const ModelOverlay& overlay, const std::string& run,
                   const StudyOverrides& o, SyntheticOptions so, const std::string& out_file, bool force,
                   const std::string& command) {
-  if (fs::exists(out_file) && !force)
-    throw InputError(fmt::format("{} exists; use --force to overwrite it", out_file));
   StudyOverrides lo = o;
   lo.only_runs = {run};
   StudyModel m = LoadStudy(experiment, lo, overlay);
@@ -345,9 +362,17 @@ int CmdSynthesize(const fs::path& experiment, const ModelOverlay& overlay, const
   for (const auto& r : m.experiment.runs)
     if (r.name == run) spec = &r;
   if (!spec) throw InputError(fmt::format("{}: no run \"{}\"", experiment.string(), run));
+  // Options and size before anything runs; the output file's rules before the run too.
+  CheckSyntheticOptions(m, *spec, so);
+  std::vector<fs::path> inputs = {experiment, m.experiment.vehicle_file};
+  if (m.experiment.has_bridge()) inputs.push_back(m.experiment.bridge_file);
+  for (const auto& p : m.experiment.profiles)
+    for (const auto& f : p.features)
+      if (!f.file.empty()) inputs.push_back(f.file);
+  OutputFile file(out_file, force, fmt::format("# {}", kSyntheticSignature), inputs);
   const RunOutcome out = RunOne(m, *spec, true);
   std::vector<std::string> header = {
-      "SYNTHETIC record, not a measurement: made by vbi synthesize (src/vbi/diagnose/synthetic.hpp)",
+      fmt::format("{} (src/vbi/diagnose/synthetic.hpp)", kSyntheticSignature),
       "command: " + command,
       fmt::format("experiment {}, run {}, integrator {}, time step {} s", experiment.generic_string(), run,
                   m.experiment.solver.integrator, m.experiment.solver.time_step),
@@ -358,15 +383,8 @@ int CmdSynthesize(const fs::path& experiment, const ModelOverlay& overlay, const
                              : fmt::format("hidden effect: {} = {}", e.FullKey(), e.value));
   if (overlay.empty()) header.push_back("hidden effect: none");
   so.header = header;
-  const std::string text = SyntheticCsv(m, out, so);
-  const fs::path tmp = fs::path(out_file).concat(".tmp");
-  if (fs::path(out_file).has_parent_path()) fs::create_directories(fs::path(out_file).parent_path());
-  {
-    std::ofstream f(tmp);
-    f << text;
-    if (!f) throw InputError(fmt::format("cannot write {}", tmp.string()));
-  }
-  fs::rename(tmp, out_file);
+  file.Write(SyntheticCsv(m, out, so));
+  file.Commit();
   fmt::print("wrote {}\n", out_file);
   return 0;
 }
@@ -386,17 +404,20 @@ int main(int argc, char** argv) {
   run->add_option("experiment", file, "experiment file (experiments/*.toml), or an overlay file naming one")
       ->required();
   run->add_option("--overlay", overlay_files, "apply an overlay file (repeatable; later ones win)")
-      ->allow_extra_args(false);
+      ->allow_extra_args(false)->check(cli::ExistingFile());
   run->add_option("--set", sets, "set a model value, KEY=VALUE, e.g. \"bridge.damping.ratio=3 %\" "
                                  "(repeatable; wins over --overlay)")->allow_extra_args(false);
   run->add_option("--unset", unsets, "remove a model key if present, KEY (repeatable; before --set)")->allow_extra_args(false);
   CLI::Option* run_out = run->add_option("--out", out_dir, "output folder (default out/<experiment name>)");
+  const CLI::Validator kThreads = cli::Integer(0, 4096, "worker threads; 0 = all cores");
+  const CLI::Validator kOutFolder = cli::NonEmpty("--out out/x");
   run->add_flag("--force", force, "overwrite an existing output folder");
-  run->add_option("--run", only_runs, "simulate only these runs (by name, or a glob: 'N_*')");
+  run->add_option("--run", only_runs, "simulate only these runs (by name, or a glob: 'N_*')")
+      ->check(cli::NonEmpty("--run N_30mph_coupled"));
   run->add_option("--bridge-form", bridge_form, "override the bridge form")->check(CLI::IsMember({"fe", "modal"}));
   run->add_option("--integrator", integrator, "override the integrator")->check(CLI::IsMember({"newmark", "cvode"}));
-  run->add_option("--dt", dt_text, "override the time step, with unit (\"0.5 ms\")");
-  run->add_option("--threads", threads, "worker threads (0 = all cores)");
+  run->add_option("--dt", dt_text, "override the time step, with unit (\"0.5 ms\")")->check(cli::QuantityOf(dim::kTime, true, "0.5 ms"));
+  run->add_option("--threads", threads, "worker threads (0 = all cores)")->check(kThreads);
   run->add_flag("--quiet", quiet, "no per-run progress lines");
   std::string plots_mode;
   bool png = false;
@@ -407,12 +428,13 @@ int main(int argc, char** argv) {
 
   CLI::App* modes = app.add_subcommand("modes", "natural frequencies [Hz] and mode shapes of a bridge");
   modes->add_option("bridge", file, "bridge file (bridges/*.toml)")->required();
-  CLI::Option* modes_n = modes->add_option("--modes", n_modes, "number of modes (default: the bridge file's)");
+  modes->add_option("--modes", n_modes, "number of modes (default: the bridge file's)")
+                              ->check(cli::Integer(1, 100000, "number of modes"));
   CLI::Option* modes_out = modes->add_option("--out", out_dir, "output folder (default out/modes_<bridge>, replaced each time)");
   modes->add_flag("--force", force, "overwrite an existing output folder");
 
   CLI::App* vehicle = app.add_subcommand("vehicle", "print the assembled vehicle model");
-  vehicle->add_option("vehicle", file, "vehicle file (vehicles/*.toml)")->required()->check(CLI::ExistingFile);
+  vehicle->add_option("vehicle", file, "vehicle file (vehicles/*.toml)")->required()->check(cli::ExistingFile());
   std::string units;
   const auto units_help = "unit system of the outputs: si or us (default: the file's, docs/units.md)";
   vehicle->add_option("--units", units, units_help)->check(CLI::IsMember({"si", "us"}));
@@ -428,65 +450,81 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "read and validate data files");
   check->add_option("files", files, "bridge, vehicle, experiment or overlay files")->required();
   check->add_option("--overlay", overlay_files, "apply an overlay file to the experiments checked")
-      ->allow_extra_args(false);
+      ->allow_extra_args(false)->check(cli::ExistingFile());
   check->add_option("--set", sets, "set a model value of the experiments checked, KEY=VALUE")
       ->allow_extra_args(false);
   check->add_option("--unset", unsets, "remove a model key if present, KEY (repeatable; before --set)")->allow_extra_args(false);
 
   CLI::App* bench = app.add_subcommand("bench", "time one crossing, solve only");
   bench->add_option("experiment", file, "experiment file")->required();
-  bench->add_option("--run", only_runs, "run name")->required()->expected(1);
+  bench->add_option("--run", only_runs, "run name")->required()->expected(1)->check(cli::NonEmpty("--run N_30mph_coupled"));
   bench->add_option("--bridge-form", bridge_form, "override the bridge form")->check(CLI::IsMember({"fe", "modal"}));
-  bench->add_option("--dt", dt_text, "override the time step, with unit");
-  bench->add_option("--repeat", repeat, "repetitions");
+  bench->add_option("--dt", dt_text, "override the time step, with unit")->check(cli::QuantityOf(dim::kTime, true, "0.5 ms"));
+  bench->add_option("--repeat", repeat, "repetitions")->check(cli::Integer(1, 1000000, "repetitions"));
 
   std::vector<std::string> measured, candidates_only, channels;
   CLI::App* diagnose = app.add_subcommand("diagnose", "find where simulation and measurement disagree and name the missing effect");
-  diagnose->add_option("experiment", file, "experiment file, or an overlay file naming one")->required()->check(CLI::ExistingFile);
-  diagnose->add_option("--run", only_runs, "the measured run(s), paired in order with --measured FILE");
-  diagnose->add_option("--measured", measured, "measured CSV (FILE, or RUN=FILE); repeatable")->allow_extra_args(false);
+  diagnose->add_option("experiment", file, "experiment file, or an overlay file naming one")->required()->check(cli::ExistingFile());
+  diagnose->add_option("--run", only_runs, "the measured run(s), paired in order with --measured FILE")
+      ->check(cli::NonEmpty("--run N_30mph"));
+  diagnose->add_option("--measured", measured, "measured CSV (FILE, or RUN=FILE); repeatable")->allow_extra_args(false)
+      ->check(cli::NonEmpty("--measured data/N_30mph.csv"));
   std::string measured_scales, fit_profiles = "R-1", validate_profiles = "R-2,R-3,R-4", scale_classes, scale_speeds;
-  diagnose->add_option("--measured-scales", measured_scales, "IH-35 scale readings (Appendix C observations.csv): diagnose the scale readings")->check(CLI::ExistingFile);
-  diagnose->add_option("--fit", fit_profiles, "with --measured-scales: roughness profiles to fit on (default R-1)");
-  diagnose->add_option("--validate", validate_profiles, "with --measured-scales: held-out profiles (default R-2,R-3,R-4)");
-  diagnose->add_option("--classes", scale_classes, "with --measured-scales: only these vehicle classes (I,II,...)");
-  diagnose->add_option("--speeds", scale_speeds, "with --measured-scales: only these speeds in mph (10,30,60)");
+  diagnose->add_option("--measured-scales", measured_scales, "IH-35 scale readings (Appendix C observations.csv): diagnose the scale readings")->check(cli::ExistingFile());
+  const CLI::Validator roughness = cli::List(CLI::IsMember({"R-1", "R-2", "R-3", "R-4"}), "R-2,R-3");
+  diagnose->add_option("--fit", fit_profiles, "with --measured-scales: roughness profiles to fit on (default R-1)")->check(roughness);
+  diagnose->add_option("--validate", validate_profiles, "with --measured-scales: held-out profiles (default R-2,R-3,R-4)")->check(roughness);
+  diagnose->add_option("--classes", scale_classes, "with --measured-scales: only these vehicle classes (I,II,...)")
+      ->check(cli::List(cli::AnyText(), "I,II"));
+  diagnose->add_option("--speeds", scale_speeds, "with --measured-scales: only these speeds in mph (10,30,60)")
+      ->check(cli::List(cli::Integer(1, 200, "a speed in mph"), "10,30,60"));
   std::string scale_objective = "means";
-  diagnose->add_option("--objective", scale_objective, "with --measured-scales: fit the scale x speed means (means, default) or every cell (cells)");
-  diagnose->add_option("--overlay", overlay_files, "apply an overlay file first")->allow_extra_args(false)->check(CLI::ExistingFile);
+  diagnose->add_option("--objective", scale_objective, "with --measured-scales: fit the scale x speed means (means, default) or every cell (cells)")
+      ->check(CLI::IsMember({"means", "cells"}));
+  diagnose->add_option("--overlay", overlay_files, "apply an overlay file first")->allow_extra_args(false)->check(cli::ExistingFile());
   diagnose->add_option("--set", sets, "set a model value first, KEY=VALUE")->allow_extra_args(false);
   diagnose->add_option("--unset", unsets, "remove a model key if present, KEY (repeatable; before --set)")->allow_extra_args(false);
-  diagnose->add_option("--candidates", candidates_only, "try only these candidates (default: all)");
-  diagnose->add_option("--out", out_dir, "output folder (default out/diagnose_<experiment>)");
+  diagnose->add_option("--candidates", candidates_only, "try only these candidates (default: all)")
+      ->check(cli::NonEmpty("--candidates suspension_friction"));
+  diagnose->add_option("--out", out_dir, "output folder (default out/diagnose_<experiment>)")->check(kOutFolder);
   diagnose->add_flag("--force", force, "overwrite an existing output folder");
   diagnose->add_option("--integrator", integrator, "override the integrator")->check(CLI::IsMember({"newmark", "cvode"}));
-  diagnose->add_option("--dt", dt_text, "override the time step, with unit");
+  diagnose->add_option("--dt", dt_text, "override the time step, with unit")->check(cli::QuantityOf(dim::kTime, true, "0.5 ms"));
 
   SyntheticOptions so;
   std::string out_file, channel_text = "G1,G2,G3,S1,S2";
   CLI::App* synth = app.add_subcommand("synthesize", "write a SYNTHETIC measured record of one run (tests, demonstrations)");
-  synth->add_option("experiment", file, "experiment file")->required()->check(CLI::ExistingFile);
-  synth->add_option("--run", only_runs, "run name")->required();
+  synth->add_option("experiment", file, "experiment file")->required()->check(cli::ExistingFile());
+  synth->add_option("--run", only_runs, "run name")->required()->expected(1)->check(cli::NonEmpty("--run N_30mph"));
   synth->add_option("--set", sets, "hidden effect: set a model value, KEY=VALUE")->allow_extra_args(false);
   synth->add_option("--unset", unsets, "remove a model key if present, KEY (repeatable; before --set)")->allow_extra_args(false);
   synth->add_option("--integrator", integrator, "override the integrator")->check(CLI::IsMember({"newmark", "cvode"}));
-  synth->add_option("--dt", dt_text, "override the time step, with unit");
+  synth->add_option("--dt", dt_text, "override the time step, with unit")->check(cli::QuantityOf(dim::kTime, true, "0.5 ms"));
   synth->add_option("--bridge-form", bridge_form, "override the bridge form")->check(CLI::IsMember({"fe", "modal"}));
-  synth->add_option("--channels", channel_text, "channel ids, comma separated");
-  synth->add_option("--noise", so.noise, "noise / channel RMS");
-  synth->add_option("--rate", so.rate, "sample rate [Hz]");
-  synth->add_option("--offset", so.clock_offset, "clock offset added to the time [s]");
-  synth->add_option("--t-begin", so.t_begin, "first sample on the simulation's clock [s]");
-  synth->add_option("--seed", so.seed, "noise seed");
-  synth->add_option("--out", out_file, "output CSV")->required();
+  synth->add_option("--channels", channel_text, "channel ids, comma separated")
+      ->check(cli::List(cli::AnyText(), "G1,G2,S1"));
+  synth->add_option("--noise", so.noise, "noise / channel RMS")
+      ->check(cli::Number(0, kMaxSyntheticNoise, false, "noise / channel RMS"));
+  synth->add_option("--rate", so.rate, "sample rate [Hz]")
+      ->check(cli::Number(0, kMaxSyntheticRate, true, "sample rate [Hz]; at most 1e6: times are written to 1 us"));
+  synth->add_option("--offset", so.clock_offset, "clock offset added to the time [s]")
+      ->check(cli::Number(-kMaxSyntheticClock, kMaxSyntheticClock, false, "clock offset [s]; the times keep 1 us"));
+  synth->add_option("--t-begin", so.t_begin, "first sample on the simulation's clock [s]")
+      ->check(cli::Number(-kMaxSyntheticClock, kMaxSyntheticClock, false, "time [s] on the simulation's clock"));
+  synth->add_option("--seed", so.seed, "noise seed")->check(cli::Unsigned64("noise seed"));
+  synth->add_option("--out", out_file, "output CSV")->required()->check(cli::NonEmpty("--out out/N_30mph.csv"));
   synth->add_flag("--force", force, "overwrite the file");
 
   std::string profile_name;
-  CLI::App* impact = AddImpactCommand(app);
+  CLI::App* impact = AddImpactCommand(app);  // its options: impact_command.cpp
   CLI::App* profile = app.add_subcommand("profile", "write and plot a road profile, its PSD against the ISO 8608 classes and its IRI");
-  profile->add_option("file", file, "experiment file, or a measured-profile CSV")->required()->check(CLI::ExistingFile);
-  profile->add_option("--profile", profile_name, "profile name (the experiment's [[profile]] name)");
-  profile->add_option("--out", out_dir, "output folder, replaced every time (default out/profile_<experiment>_<profile>)");
+  profile->add_option("file", file, "experiment file, or a measured-profile CSV")->required()->check(cli::ExistingFile());
+  profile->add_option("--profile", profile_name, "profile name (the experiment's [[profile]] name)")
+      ->check(cli::NonEmpty("--profile R1"));
+  bool profile_force = false;
+  profile->add_option("--out", out_dir, "output folder (default out/profile_<experiment>_<profile>, replaced "
+                                        "every time; an --out folder only with --force)")->check(kOutFolder);
+  profile->add_flag("--force", profile_force, "overwrite an existing --out folder");
 
   try {
     app.parse(argc, argv);
@@ -508,10 +546,6 @@ int main(int argc, char** argv) {
     if (!dt_text.empty()) o.time_step = ParseTimeOption(dt_text);
     if (run->parsed() || modes->parsed() || bench->parsed()) RequireFile(file);
     for (const auto& f : overlay_files) RequireFile(f);
-    if (threads < 0)
-      throw InputError(fmt::format("--threads {}: must be >= 0 (0 = all cores)", threads));
-    if (modes_n->count() && n_modes < 1) throw InputError(fmt::format("--modes {}: must be >= 1", n_modes));
-    if (repeat < 1) throw InputError(fmt::format("--repeat {}: must be >= 1", repeat));
     if (run->parsed()) RequireNonEmptyOut(run_out, out_dir);
     if (modes->parsed()) RequireNonEmptyOut(modes_out, out_dir);
     if (run->parsed()) {
@@ -520,7 +554,7 @@ int main(int argc, char** argv) {
       if (!plots_mode.empty()) sets.push_back("experiment.report.plots=" + plots_mode);
       if (png) sets.push_back("experiment.report.png=true");
       if (!units.empty()) sets.push_back("experiment.output.units=" + units);
-      const auto [experiment, overlay] = ExperimentAndOverlay(file, CommandLineOverlay(overlay_files, sets, unsets));
+      const auto [experiment, overlay] = ExperimentAndOverlay(file, CommandLineOverlay(overlay_files, sets, unsets), overlay_files);
       return CmdRun(experiment, overlay, out_dir, force, o, threads, quiet);
     }
     if (modes->parsed()) return CmdModes(file, out_dir, force, n_modes, units);
@@ -529,26 +563,25 @@ int main(int argc, char** argv) {
       fmt::print("{}", keys_markdown ? KeyReferenceMarkdown() : KeyReferenceText(keys_kind));
       return 0;
     }
-    if (check->parsed()) return CmdCheck(files, CommandLineOverlay(overlay_files, sets, unsets));
+    if (check->parsed()) return CmdCheck(files, CommandLineOverlay(overlay_files, sets, unsets), overlay_files);
     if (bench->parsed()) {
       o.only_runs = only_runs;
       return CmdBench(file, o, only_runs.front(), repeat);
     }
     if (diagnose->parsed()) {
-      const auto [experiment, overlay] = ExperimentAndOverlay(file, CommandLineOverlay(overlay_files, sets, unsets));
+      const auto [experiment, overlay] = ExperimentAndOverlay(file, CommandLineOverlay(overlay_files, sets, unsets), overlay_files);
       if (!measured_scales.empty())
         return CmdDiagnoseScales(experiment, overlay, measured_scales, fit_profiles, validate_profiles,
                                  scale_classes, scale_speeds, out_dir, force, o, candidates_only,
                                  scale_objective);
       return CmdDiagnose(experiment, overlay, only_runs, measured, out_dir, force, o, candidates_only);
     }
-    if (profile->parsed()) return CmdProfile(file, profile_name, out_dir);
+    if (profile->parsed()) return CmdProfile(file, profile_name, out_dir, profile_force);
     if (impact->parsed()) return CmdImpact();
     if (synth->parsed()) {
       std::string cmd = "vbi";
       for (int i = 1; i < argc; ++i) cmd += std::string(" ") + (std::string(argv[i]).find(' ') != std::string::npos ? "\"" + std::string(argv[i]) + "\"" : argv[i]);
-      std::stringstream ss(channel_text);
-      for (std::string c; std::getline(ss, c, ',');) if (!c.empty()) so.channels.push_back(c);
+      so.channels = cli::SplitList(channel_text);
       return CmdSynthesize(file, CommandLineOverlay({}, sets, unsets), only_runs.front(), o, so, out_file, force, cmd);
     }
   } catch (const InputError& e) {

@@ -31,7 +31,9 @@ namespace vbi {
 namespace {
 
 constexpr double kFinestGrid = 0.05;         // [m] the coarsest grid used (20 samples per m)
+constexpr double kFinestResolved = 1e-3;     // [m] the finest grid used (a tyre resolves no finer)
 constexpr std::size_t kMaxSamples = 4000000;  // 4e6 samples: 200 km at 5 cm
+constexpr std::size_t kMinSamples = 16;       // a periodogram and an IRI need a record
 constexpr double kIsoLow = 0.011, kIsoHigh = 2.83;  // ISO 8608's classification band [cycles/m]
 
 struct Track {
@@ -134,7 +136,10 @@ void WritePsdPlot(const OutputDir& out, const std::string& title, const std::vec
 
 }  // namespace
 
-int CmdProfile(const std::string& file, const std::string& profile, std::string out_dir) {
+int CmdProfile(const std::string& file, const std::string& profile, std::string out_dir, bool force) {
+  // A query: without --out it replaces its own previous answer (out/profile_...); an explicit
+  // --out keeps the --force rule of every output folder (as vbi modes).
+  if (out_dir.empty()) force = true;
   ProfileSpec spec;
   std::vector<Track> tracks;
   std::vector<RoadProfile> roads;
@@ -177,11 +182,18 @@ int CmdProfile(const std::string& file, const std::string& profile, std::string 
     if (out_dir.empty()) out_dir = (fs::path("out") / ("profile_" + e.name + "_" + name)).string();
   }
 
-  // Grid: the route and every feature; spacing 0.25 m / k, at most the finest sample spacing.
+  // Grid: the route and every feature; spacing 0.25 m / k, at most the finest sample spacing,
+  // but not below 1 mm: a tyre (and a profilometer) resolves nothing finer, and a finer
+  // spacing is most often a unit mistake in the stations.
   double finest = kFinestGrid;
   for (const auto& f : spec.features)
     if (f.s.size() >= 2)
       finest = std::min(finest, (f.s.back() - f.s.front()) / static_cast<double>(f.s.size() - 1));
+  if (finest < kFinestResolved) {
+    fmt::print(std::cerr, "warning: {}: samples {:.3g} m apart, finer than a tyre resolves; sampled at {:g} m "
+                          "(check the stations' unit)\n", what, finest, kFinestResolved);
+    finest = kFinestResolved;
+  }
   for (const auto& r : roads)
     if (!r.empty()) {
       s_begin = std::min(s_begin, r.extent().first);
@@ -192,6 +204,9 @@ int CmdProfile(const std::string& file, const std::string& profile, std::string 
   const double samples = std::floor((s_end - s_begin) / dx + 1e-9) + 1;
   if (samples > static_cast<double>(kMaxSamples))
     throw InputError(fmt::format("{}: {:.0f} samples at {:g} m; at most {}", what, samples, dx, kMaxSamples));
+  if (samples < static_cast<double>(kMinSamples))
+    throw InputError(fmt::format("{}: {:.3g} m long: too short to sample (at least {} samples of {:g} m; "
+                                 "check the stations' unit)", what, s_end - s_begin, kMinSamples, dx));
   const auto n_samples = static_cast<std::size_t>(samples);
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     tracks[i].z.resize(n_samples);
@@ -214,8 +229,10 @@ int CmdProfile(const std::string& file, const std::string& profile, std::string 
   for (auto& t : tracks) {
     t.psd = Periodogram(t.z, m, dx);
     const std::vector<double> g(t.psd.begin() + 1, t.psd.end());
-    t.bands = OctaveBands(n_used, g, fit_lo, fit_hi);
-    t.iso = EstimateIsoClass(t.bands);
+    if (fit_lo < fit_hi) {  // else the record is too short for the band: no class
+      t.bands = OctaveBands(n_used, g, fit_lo, fit_hi);
+      t.iso = EstimateIsoClass(t.bands);
+    }
     try {
       t.iri = InternationalRoughnessIndex(t.z, dx);
     } catch (const InputError& e) {
@@ -223,7 +240,7 @@ int CmdProfile(const std::string& file, const std::string& profile, std::string 
     }
   }
 
-  OutputDir out(out_dir, true);  // a query: every call replaces the previous answer
+  OutputDir out(out_dir, force);
   {
     std::ofstream csv = out.Open("profile.csv");
     csv << "station_m";
@@ -268,15 +285,17 @@ int CmdProfile(const std::string& file, const std::string& profile, std::string 
   out.Commit();
 
   fmt::print("{}: stations {:.3f} to {:.3f} m at {:.4g} m ({} samples); PSD over {:.1f} m, class "
-             "fit {:.3g} to {:.3g} cycles/m\n",
+             "fit {}\n",
              what, s_begin, s_begin + static_cast<double>(n_samples - 1) * dx, dx, n_samples, record,
-             fit_lo, fit_hi);
+             fit_lo < fit_hi ? fmt::format("{:.3g} to {:.3g} cycles/m", fit_lo, fit_hi) : std::string("none"));
   for (const auto& t : tracks) {
-    const std::string iri = std::isnan(t.iri) ? "IRI n/a (" + t.iri_note + ")"
+    const std::string iri = std::isnan(t.iri) ? "IRI n/a (" + (t.iri_note.empty() ? "not finite" : t.iri_note) + ")"
                                               : fmt::format("IRI {:.3f} m/km ({:.1f} in/mi)", t.iri,
                                                             t.iri * kInPerMiPerMPerKm);
     const std::string iso = t.iso.roughness_class.empty()
-                                ? "ISO 8608 class n/a (fewer than 2 bands)"
+                                ? fit_lo < fit_hi ? "ISO 8608 class n/a (fewer than 2 bands)"
+                                                  : fmt::format("ISO 8608 class n/a (the {:.3g} m record is too "
+                                                                "short for the band from {:g} cycles/m)", record, kIsoLow)
                                 : fmt::format("Gd(n0) {:.3g}e-6 m^3 (w = 2; free fit w = {:.2f}, {} bands): "
                                               "ISO 8608 class {}",
                                               t.iso.gd_n0 * 1e6, t.iso.waviness, t.iso.bands,

@@ -11,6 +11,7 @@
 // vehicles/, profiles/ side by side so that the relative paths still resolve), each test
 // changing one thing.
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,11 +21,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
+#include <tuple>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
 
 #include "vbi/compare/measured_data.hpp"
@@ -375,7 +380,8 @@ TEST(Cli, CommandLineMistakesExitTwoInTheProjectsStyle) {
   EXPECT_TRUE(Contains(r.err, "nope.toml: file does not exist"));
   r = s.Run({"run", s.experiment().string(), "--threads", "-1"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_EQ(r.err, "error: --threads -1: must be >= 0 (0 = all cores)\n");
+  EXPECT_TRUE(Contains(r.err, "error: --threads: \"-1\": must be a whole number from 0 to 4096 (worker "
+                              "threads; 0 = all cores)\n"));
   r = s.Run({"run", s.experiment().string(), "--threads", "many"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(Contains(r.err, "error: "));
@@ -754,9 +760,11 @@ TEST(CliOverlay, TheEffectiveModelReproducesTheRunBitForBit) {
 TEST(CliCommands, ProfileWritesItsFilesAndPrintsTheIriEveryTime) {
   Sandbox s;
   const fs::path out = s.root() / "profile_out";
-  for (int k = 0; k < 2; ++k) {  // a query: it answers every time
-    const CliResult r = s.Run({"profile", (kSource / "experiments/i35_pavement.toml").string(),
-                               "--profile", "R1", "--out", out.string()});
+  for (int k = 0; k < 2; ++k) {  // a query: it answers every time (an --out folder with --force)
+    std::vector<std::string> args = {"profile", (kSource / "experiments/i35_pavement.toml").string(),
+                                     "--profile", "R1", "--out", out.string()};
+    if (k > 0) args.push_back("--force");
+    const CliResult r = s.Run(args);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(Contains(r.out, "IRI"));
     for (const char* f : {"profile.csv", "psd.csv"}) EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -914,6 +922,402 @@ TEST(CliUnits, VehicleInOneSystemAndABadUnitsValueIsRefused) {
   r = s.Run({"run", s.experiment().string(), "--units", "metric", "--out", s.out().string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(s.NoOutputLeft());
+}
+
+// ------------------------------------------- every command as safe as `vbi run` (issue 17)
+
+// `vbi synthesize` of the sandbox's brushy_creek.toml, run N_30mph_coupled, to `out`.
+std::vector<std::string> SynthArgs(const Sandbox& s, const fs::path& out, std::vector<std::string> more = {}) {
+  std::vector<std::string> a = {"synthesize", s.experiment().string(), "--run", "N_30mph_coupled",
+                                "--out", out.string()};
+  // Two channels at 200 Hz (a small record) unless the test sets them.
+  for (const char* o : {"--channels", "--rate"})
+    if (std::find(more.begin(), more.end(), o) == more.end())
+      a.insert(a.end(), {o, std::string(o) == "--rate" ? "200" : "G1,S1"});
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
+
+// Hidden entries (staging, lock) beside the sandbox's files.
+std::vector<std::string> HiddenIn(const fs::path& dir) {
+  std::vector<std::string> v;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().starts_with(".")) v.push_back(e.path().filename().string());
+  return v;
+}
+
+// Item 1: a single output file follows the output-folder rules.
+TEST(CliOutputFile, SynthesizeWritesOnlyANewFileOrOneItWrote) {
+  Sandbox s;
+  const fs::path csv = s.root() / "rec.csv";
+  std::ofstream(s.root() / "rec.csv.tmp") << "the user's own\n";  // used to be taken and removed
+  CliResult r = s.Run(SynthArgs(s, csv));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(ReadAll(csv).starts_with("# SYNTHETIC record, not a measurement: made by vbi synthesize"));
+  EXPECT_EQ(ReadAll(s.root() / "rec.csv.tmp"), "the user's own\n");
+  r = s.Run(SynthArgs(s, csv));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, csv.string() + ": exists; use --force to overwrite it"));
+  r = s.Run(SynthArgs(s, csv, {"--force", "--seed", "2"}));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(ReadAll(csv), "seed 2"));
+
+  // Refused even with --force, and left as they were: a FIFO (a device node alike), a file
+  // vbi did not write, the command's own experiment file, a folder, an empty name.
+  ASSERT_EQ(::mkfifo((s.root() / "fifo").c_str(), 0600), 0);
+  r = s.Run(SynthArgs(s, s.root() / "fifo", {"--force"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "is not a regular file"));
+  EXPECT_TRUE(fs::is_fifo(s.root() / "fifo"));
+  std::ofstream(s.root() / "mine.csv") << "t_s,G1[mm]\n0,1\n";
+  r = s.Run(SynthArgs(s, s.root() / "mine.csv", {"--force"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "not a file this vbi command wrote"));
+  EXPECT_EQ(ReadAll(s.root() / "mine.csv"), "t_s,G1[mm]\n0,1\n");
+  const std::string experiment = ReadAll(s.experiment());
+  r = s.Run(SynthArgs(s, s.experiment(), {"--force"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "is an input of this command"));
+  EXPECT_EQ(ReadAll(s.experiment()), experiment);
+  fs::create_directories(s.root() / "dir");
+  r = s.Run(SynthArgs(s, s.root() / "dir", {"--force"}));
+  EXPECT_EQ(r.exit_code, 2) << r.err;  // was an internal error, leaving dir.tmp
+  EXPECT_TRUE(Contains(r.err, "is a folder, not a file"));
+  EXPECT_FALSE(fs::exists(s.root() / "dir.tmp"));
+  r = s.Run(SynthArgs(s, ""));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(Contains(r.err, "--out"));
+  EXPECT_FALSE(fs::exists(kSource / ".tmp"));
+  EXPECT_TRUE(HiddenIn(s.root()).empty()) << fmt::format("{}", fmt::join(HiddenIn(s.root()), " "));
+
+  // A killed run's staging file is removed by the next run to that file.
+  std::ofstream(s.root() / ".new.csv.partial-99999-deadbeef") << std::string(4096, 'x');
+  r = s.Run(SynthArgs(s, s.root() / "new.csv"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(HiddenIn(s.root()).empty()) << fmt::format("{}", fmt::join(HiddenIn(s.root()), " "));
+}
+
+TEST(CliOutputFile, TwoSynthesizeRunsToOneNewFileCannotBothSucceed) {
+  Sandbox s;
+  const fs::path csv = s.root() / "both.csv";
+  std::string one;
+  for (const auto& a : SynthArgs(s, csv)) one += " " + Quote(a);
+  const std::string cmd = fmt::format("cd {} && ( {} {} > {} 2>&1 & {} {} > {} 2>&1 & wait )", Quote(kSource.string()),
+                                      Quote(CliPath().string()), one, Quote((s.root() / "a.txt").string()),
+                                      Quote(CliPath().string()), one, Quote((s.root() / "b.txt").string()));
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string a = ReadAll(s.root() / "a.txt"), b = ReadAll(s.root() / "b.txt");
+  const int wrote = (a.find("wrote ") != std::string::npos) + (b.find("wrote ") != std::string::npos);
+  EXPECT_EQ(wrote, 1) << a << "\n---\n" << b;
+  EXPECT_TRUE(Contains(a + b, "error: "));
+  EXPECT_TRUE(ReadAll(csv).starts_with("# SYNTHETIC"));
+}
+
+// Item 2: the output's size is checked before anything runs.
+TEST(CliLimits, SynthesizeRateAndImpactSamplesAreBoundedBeforeAnythingRuns) {
+  Sandbox s;
+  const fs::path csv = s.root() / "big.csv";
+  for (const char* rate : {"1e9", "inf"}) {
+    const CliResult r = s.Run(SynthArgs(s, csv, {"--rate", rate}));
+    EXPECT_EQ(r.exit_code, 2) << rate;
+    EXPECT_TRUE(Contains(r.err, "--rate")) << rate;
+  }
+  CliResult r = s.Run(SynthArgs(s, csv, {"--rate", "1e5", "--set", "experiment.solver.max_history_mb=1"}));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "more than the limit [solver] max_history_mb = 1"));
+  EXPECT_FALSE(fs::exists(csv));
+  const std::string bridge = (kSource / "bridges/brushy_creek.toml").string();
+  const std::string truck = (kSource / "vehicles/brushy_creek_truck.toml").string();
+  const fs::path out = s.root() / "impact";
+  r = s.Run({"impact", bridge, "--vehicle", truck, "--samples", "1000000000", "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "--samples"));
+  r = s.Run({"impact", bridge, "--vehicle", truck, "--samples", "90000", "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "810000 crossings; at most 100000 samples and 200000 crossings"));
+  EXPECT_FALSE(fs::exists(out));
+}
+
+// Item 3: option values that would make a record no tool can use.
+TEST(CliSynthesize, OptionValuesThatMakeUnusableRecordsAreRefused) {
+  Sandbox s;
+  const fs::path csv = s.root() / "r.csv";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--noise", "nan"}, "--noise"},
+      {{"--offset", "nan"}, "--offset"},
+      {{"--offset", "inf"}, "--offset"},
+      {{"--offset", "1e20"}, "--offset"},
+      {{"--t-begin", "1000"}, "--t-begin 1000 s: after the end of the run"},
+      {{"--rate", "1e-9"}, "a record needs at least 2"},
+      {{"--channels", ""}, "--channels"},
+      {{"--channels", "G1,G1"}, "\"G1\" is listed twice"},
+      {{"--channels", "G1,,S1"}, "an empty item"},
+      {{"--channels", "G9"}, "channel \"G9\" is not one of this model's"},
+  };
+  for (const auto& [more, message] : cases) {
+    SCOPED_TRACE(fmt::format("{}", fmt::join(more, " ")));
+    const CliResult r = s.Run(SynthArgs(s, csv, more));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(Contains(r.err, message));
+    EXPECT_FALSE(fs::exists(csv));
+  }
+}
+
+// Item 4: names that become column headers and file names follow one rule.
+TEST(CliNames, GaugeAndAxleNamesThatWouldBreakACsvAreRefused) {
+  Sandbox s;
+  for (const std::string set : {"bridge.gauge[0].name=G1,evil", "bridge.gauge[0].name=G1\nx",
+                                "vehicle.axle[0].name=front axle", "bridge.section[0].name=../x"}) {
+    SCOPED_TRACE(set);
+    const CliResult r = s.Run(RunArgs(s, s.out(), {"--run", "N_30mph_coupled", "--set", set}));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(Contains(r.err, "--set"));
+    EXPECT_TRUE(Contains(r.err, "is not allowed in a name") || Contains(r.err, "must not contain \"..\""));
+    EXPECT_TRUE(s.NoOutputLeft());
+  }
+  const fs::path bridge = s.root() / "bridges/brushy_creek.toml";
+  s.Edit(bridge, "name = \"G1\"", "name = \"G1;2\"");
+  const CliResult r = s.Run({"check", bridge.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, At(bridge, s.LineOf(bridge, "G1;2")) + "gauge[0].name"));
+}
+
+// Item 5: every option value gets a located message and exit 2, never an internal error.
+TEST(CliOptions, BadNumbersAreLocatedInputErrors) {
+  Sandbox s;
+  const std::string exp = s.experiment().string(), bridge = (kSource / "bridges/brushy_creek.toml").string();
+  const std::string truck = (kSource / "vehicles/brushy_creek_truck.toml").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"diagnose", exp, "--measured-scales", exp, "--speeds", "abc"}, "--speeds: \"abc\": item \"abc\": must be a whole number"},
+      {{"diagnose", exp, "--measured-scales", exp, "--speeds", "99999999999"}, "--speeds"},
+      {{"diagnose", exp, "--measured-scales", exp, "--fit", "R-9"}, "--fit"},
+      {{"synthesize", exp, "--run", "N_30mph_coupled", "--out", "x.csv", "--seed", "-1"}, "--seed: \"-1\""},
+      {{"impact", bridge, "--vehicle", truck, "--seed", "-1"}, "--seed: \"-1\""},
+      {{"impact", bridge, "--vehicle", truck, "--speeds", "30 mph,abc"}, "--speeds"},
+      {{"impact", bridge, "--vehicle", truck, "--classes", "A,Z"}, "--classes"},
+      {{"impact", bridge, "--vehicle", truck, "--samples", "1e3"}, "--samples: \"1e3\""},
+      {{"run", exp, "--threads", "0x10"}, "--threads: \"0x10\""},
+      {{"run", exp, "--dt", "nan ms"}, "--dt"},
+      {{"bench", exp, "--run", "N_30mph_coupled", "--repeat", "99999999999"}, "--repeat"},
+      {{"modes", bridge, "--modes", "-3"}, "--modes"},
+  };
+  for (const auto& [args, message] : cases) {
+    SCOPED_TRACE(fmt::format("{}", fmt::join(args, " ")));
+    const CliResult r = s.Run(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(Contains(r.err, message));
+  }
+}
+
+// Item 6: one output-folder rule for every command.
+TEST(CliOutput, ProfileReplacesAnOutFolderOnlyWithForce) {
+  Sandbox s;
+  const fs::path out = s.root() / "p";
+  const std::vector<std::string> args = {"profile", (kSource / "experiments/i35_pavement.toml").string(),
+                                         "--profile", "R1", "--out", out.string()};
+  ASSERT_EQ(s.Run(args).exit_code, 0);
+  CliResult r = s.Run(args);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "output exists; use --force"));
+  std::vector<std::string> forced = args;
+  forced.push_back("--force");
+  r = s.Run(forced);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+// Item 7: an --overlay file's experiment is used or the mismatch refused, never ignored.
+TEST(CliOverlay, AnOverlayFileOfAnotherExperimentIsRefused) {
+  Sandbox s;
+  fs::copy_file(s.experiment(), s.root() / "experiments/other.toml");  // another file, alike
+  s.Write("other.toml", "kind = \"overlay\"\nexperiment = \"experiments/other.toml\"\n[set]\n"
+                        "\"bridge.damping.ratio\" = \"3 %\"\n");
+  s.Write("bridge.toml", "kind = \"overlay\"\nexperiment = \"bridges/brushy_creek.toml\"\n[set]\n"
+                         "\"bridge.damping.ratio\" = \"3 %\"\n");
+  s.Write("same.toml", "kind = \"overlay\"\nexperiment = \"experiments/brushy_creek.toml\"\n[set]\n"
+                       "\"bridge.damping.ratio\" = \"3 %\"\n");
+  for (const char* f : {"other.toml", "bridge.toml"}) {
+    SCOPED_TRACE(f);
+    const std::string ov = (s.root() / f).string();
+    CliResult r = s.Run(RunArgs(s, s.out(), {"--run", "N_30mph_coupled", "--overlay", ov}));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(Contains(r.err, "--overlay " + ov + ": its experiment = "));
+    EXPECT_TRUE(Contains(r.err, "is not the experiment this command runs"));
+    EXPECT_TRUE(s.NoOutputLeft());
+    r = s.Run({"check", s.experiment().string(), "--overlay", ov});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+  }
+  const CliResult r = s.Run({"check", s.experiment().string(), "--overlay", (s.root() / "same.toml").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+// Item 8: the smaller ones.
+TEST(CliSmaller, HugeFieldsBomTinySpacingOverflowAndImpactLocations) {
+  Sandbox s;
+  auto profile = [&](const std::string& name, const std::string& text) {
+    s.Write(name, text);
+    return s.Run({"profile", (s.root() / name).string(), "--out", (s.root() / ("p_" + name)).string()});
+  };
+  std::string rows = "station_m,elevation_mm\n";
+  for (int i = 0; i < 400; ++i) rows += fmt::format("{},{}\n", 0.25 * i, (i * 7919 % 13) * 0.1);
+  // A byte-order mark is accepted.
+  CliResult r = profile("bom.csv", "\xEF\xBB\xBF" + rows);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // A huge field is cut in the message.
+  r = profile("huge.csv", rows + "100," + std::string(5'000'000, '9') + "x\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_LT(r.err.size(), 1000u);
+  EXPECT_TRUE(Contains(r.err, "huge.csv:402"));
+  // An elevation that overflows the PSD is refused where it is.
+  r = profile("big.csv", rows + "100,1e308\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "big.csv:402: elevation 1e308 is beyond"));
+  // Samples 2.5e-8 m apart: a warning, sampled at 1 mm; no class fit from 3.33e4 cycles/m.
+  std::string fine = "station_m,elevation_mm\n";
+  for (int i = 0; i < 400; ++i) fine += fmt::format("{:.10g},{}\n", 2.5e-8 * i, (i * 7919 % 13) * 0.1);
+  r = profile("fine.csv", fine);
+  EXPECT_EQ(r.exit_code, 2) << r.out;  // 10 um long: too short to sample at 1 mm
+  EXPECT_TRUE(Contains(r.err, "finer than a tyre resolves"));
+  EXPECT_TRUE(Contains(r.err, "too short to sample"));
+  // vbi impact: an error of a generated key points at the option, not at a staging file.
+  r = s.Run({"impact", (kSource / "bridges/brushy_creek.toml").string(), "--vehicle",
+             (kSource / "vehicles/brushy_creek_truck.toml").string(), "--dt", "20 ms", "--samples", "1",
+             "--classes", "A", "--speeds", "30 mph", "--out", (s.root() / "im").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(Contains(r.err, "--dt (solver.time_step of the generated experiment): solver.time_step = \"0.02 s\""));
+  EXPECT_FALSE(Contains(r.err, ".partial-"));
+}
+
+// ------------------------------------------- every option of every command, with bad values
+// The options are read from the CLI's own help (`vbi --help`, `vbi COMMAND --help`: CLI11's
+// list), so a new option is walked without touching this test; a new command must be given
+// its base arguments below (EveryCommandIsWalked fails until it is). Each bad value must give
+// exit 2 and a message naming the option, never an internal error. The base arguments are
+// valid but fail late (an existing output that is not vbi's, a malformed measured file, a run
+// pattern that names three runs), so a bad value that is not refused does not run anything
+// and shows as a message without the option's name.
+
+struct Walked {
+  std::vector<std::string> positionals;
+  std::vector<std::pair<std::string, std::string>> options;  // replaced when walked
+};
+
+// `vbi COMMAND --help`: the options that take a value ("--noise FLOAT:NUMBER  ...").
+std::vector<std::string> ValueOptions(const Sandbox& s, const std::string& command) {
+  const CliResult r = s.Run({command, "--help"});
+  std::vector<std::string> out;
+  std::stringstream ss(r.out);
+  for (std::string line; std::getline(ss, line);) {
+    // "  --noise FLOAT:NUMBER   noise ...": the type follows the name after one space (a
+    // flag's description starts in the description column).
+    const std::size_t b = line.find_first_not_of(' '), e = line.find(' ', b);
+    if (b != 2 || line.compare(2, 2, "--") != 0 || e == std::string::npos || e + 1 >= line.size() ||
+        line[e + 1] == ' ' || !std::isupper(static_cast<unsigned char>(line[e + 1])))
+      continue;
+    out.push_back(line.substr(b, e - b));
+  }
+  return out;
+}
+
+std::vector<std::string> Commands(const Sandbox& s) {
+  const CliResult r = s.Run({"--help"});
+  std::vector<std::string> out;
+  std::stringstream ss(r.out);
+  bool in = false;
+  for (std::string line; std::getline(ss, line);) {
+    if (line.starts_with("Subcommands:")) in = true;
+    else if (in && line.starts_with("  ") && line.size() > 2 && line[2] != ' ') {
+      std::stringstream ls(line);
+      std::string name;
+      ls >> name;
+      out.push_back(name);
+    }
+  }
+  return out;
+}
+
+// Base arguments of each command, in sandbox `s` (see above).
+std::map<std::string, Walked> Bases(const Sandbox& s) {
+  const std::string exp = s.experiment().string(), bridge = (s.root() / "bridges/brushy_creek.toml").string();
+  const std::string truck = s.vehicle().string(), theirs = (s.root() / "theirs").string();
+  return {
+      {"run", {{exp}, {{"--run", "N_30mph_coupled"}, {"--out", theirs}}}},
+      {"modes", {{bridge}, {{"--out", theirs}}}},
+      {"vehicle", {{truck}, {}}},
+      {"keys", {{}, {}}},
+      {"check", {{exp}, {}}},
+      {"bench", {{exp}, {{"--run", "N_30mph_*"}}}},
+      {"diagnose", {{exp}, {{"--run", "N_30mph_coupled"}, {"--measured", (s.root() / "bad.csv").string()},
+                           {"--out", (s.root() / "diag").string()}}}},
+      {"synthesize", {{exp}, {{"--run", "N_30mph_coupled"}, {"--channels", "G1"}, {"--rate", "100"},
+                             {"--out", (s.root() / "theirs.csv").string()}}}},
+      {"impact", {{bridge}, {{"--vehicle", truck}, {"--samples", "1"}, {"--classes", "A"}, {"--speeds", "30 mph"},
+                             {"--out", theirs}}}},
+      {"profile", {{(kSource / "experiments/i35_pavement.toml").string()}, {{"--profile", "R1"}, {"--out", theirs}}}},
+  };
+}
+
+// Values some options accept (a clock offset may be negative; a class list is checked
+// against the observations later; a key to remove "if present").
+bool Accepted(const std::string& command, const std::string& option, const std::string& value) {
+  static const std::set<std::tuple<std::string, std::string, std::string>> ok = {
+      {"synthesize", "--offset", "-1"}, {"synthesize", "--t-begin", "-1"},
+  };
+  if (ok.count({command, option, value})) return true;
+  // vbi diagnose reads the records before it checks run and candidate names (its own issue).
+  if (command == "diagnose" && (option == "--run" || option == "--candidates")) return !value.empty();
+  return command == "diagnose" && option == "--classes" && !value.empty();
+}
+
+class CliEveryOption : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CliEveryOption, BadValuesExitTwoNamingTheOption) {
+  Sandbox s;
+  const std::string command = GetParam();
+  fs::create_directories(s.root() / "theirs");
+  std::ofstream(s.root() / "theirs/thesis.tex") << "not vbi's\n";
+  std::ofstream(s.root() / "theirs.csv") << "not vbi's\n";
+  s.Write("bad.csv", "t_s,G1[mm]\n0.0,0.1\n0.1,\n");
+  const std::map<std::string, Walked> bases = Bases(s);
+  ASSERT_TRUE(bases.count(command)) << command;
+  const Walked& base = bases.at(command);
+  const std::string folder = (s.root() / "experiments").string();
+  const std::vector<std::string> values = {"", "nan", "inf", "-1", "1e400", "99999999999999999999", "abc", "0x10",
+                                           folder};
+  int walked = 0;
+  for (const std::string& option : ValueOptions(s, command)) {
+    for (const std::string& value : values) {
+      // An output path is any new name: only an empty one and an existing folder are wrong.
+      if (option == "--out" && value != "" && value != folder) continue;
+      std::vector<std::string> args = {command};
+      args.insert(args.end(), base.positionals.begin(), base.positionals.end());
+      for (const auto& [o, v] : base.options)
+        if (o != option) args.insert(args.end(), {o, v});
+      args.insert(args.end(), {option, value});
+      SCOPED_TRACE(fmt::format("vbi {}", fmt::join(args, " ")));
+      const CliResult r = s.Run(args);
+      ++walked;
+      EXPECT_NE(r.exit_code, 4) << r.err;
+      EXPECT_FALSE(Contains(r.err, "internal error"));
+      if (Accepted(command, option, value)) continue;
+      EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+      EXPECT_TRUE(Contains(r.err, option) || (value == folder && Contains(r.err, folder)));
+      EXPECT_LT(r.err.size(), 2000u) << "a message echoes at most a cut value";
+    }
+  }
+  if (command != "keys") EXPECT_GT(walked, 0);
+  EXPECT_EQ(ReadAll(s.root() / "theirs/thesis.tex"), "not vbi's\n");
+  EXPECT_EQ(ReadAll(s.root() / "theirs.csv"), "not vbi's\n");
+}
+
+INSTANTIATE_TEST_SUITE_P(Commands, CliEveryOption,
+                         ::testing::Values("run", "modes", "vehicle", "keys", "check", "bench", "diagnose",
+                                           "synthesize", "impact", "profile"));
+
+TEST(CliEveryCommand, EveryCommandIsWalked) {
+  Sandbox s;
+  const std::map<std::string, Walked> bases = Bases(s);
+  for (const std::string& c : Commands(s)) EXPECT_TRUE(bases.count(c)) << "vbi " << c << ": add its base arguments";
+  EXPECT_EQ(Commands(s).size(), bases.size());
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>
 
+#include "vbi/core/csv_table.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
@@ -443,11 +444,10 @@ std::map<ScaleCellKey, ScaleObservation> ReadScaleObservations(const fs::path& f
     auto num = [&](const std::string& c) -> double {
       auto it = col.find(c);
       if (it == col.end() || f[it->second].empty()) return NAN;
-      try {
-        return std::stod(f[it->second]);
-      } catch (const std::exception&) {
-        throw InputError(fmt::format("{}:{}: {} = \"{}\" is not a number", file.string(), n, c, f[it->second]));
-      }
+      double x = 0;  // decimal only (std::stod took "0x26" as 38 and "12abc" as 12)
+      if (const std::string bad = ParseCsvNumber(f[it->second], x); !bad.empty())
+        throw InputError(fmt::format("{}:{}: {} = \"{}\" {}", file.string(), n, c, CutForMessage(f[it->second]), bad));
+      return x;
     };
     const int rough = static_cast<int>(num("roughness")), speed = static_cast<int>(num("speed_mph"));
     const int axle = static_cast<int>(num("axle"));
@@ -546,6 +546,20 @@ Ih35Diagnosis DiagnoseIh35(const fs::path& experiment, const ModelOverlay& base,
   // Which runs: by profile (R<k>), class and speed.
   StudyModel m0 = LoadStudy(experiment, o.overrides, base);
   std::vector<std::string> fit_runs, all_runs;
+  std::set<std::string> classes;
+  std::set<int> speeds;
+  for (const auto& r : m0.experiment.runs) {
+    classes.insert(m0.VehicleOf(r).vehicle_class());
+    speeds.insert(static_cast<int>(std::lround(r.speed / unit::kMph)));
+  }
+  for (const auto& c : o.only_classes)
+    if (!classes.count(c))
+      throw InputError(fmt::format("--classes {}: no run's vehicle has this class (the classes: {})", c,
+                                   fmt::join(classes, ",")));
+  for (int v : o.only_speeds)
+    if (!speeds.count(v))
+      throw InputError(fmt::format("--speeds {}: no run has this speed (the speeds in mph: {})", v,
+                                   fmt::join(speeds, ",")));
   for (const auto& r : m0.experiment.runs) {
     const int rough = RoughnessOf(r.profile);
     const int mph = static_cast<int>(std::lround(r.speed / unit::kMph));

@@ -15,6 +15,13 @@
 
 namespace vbi {
 
+/// The first header line of every synthetic record (after "# "): `vbi synthesize --force`
+/// replaces only a file that begins with it (core/output.hpp, OutputFile).
+inline constexpr const char* kSyntheticSignature = "SYNTHETIC record, not a measurement: made by vbi synthesize";
+inline constexpr double kMaxSyntheticRate = 1e6;   ///< [Hz]: times are written to 1 µs
+inline constexpr double kMaxSyntheticClock = 1e6;  ///< [s]: |clock_offset|, |t_begin|, so 1 µs stays distinct
+inline constexpr double kMaxSyntheticNoise = 100;  ///< noise / channel RMS
+
 struct SyntheticOptions {
   std::vector<std::string> channels;  ///< channel ids ("G1", "S1", "W1R")
   double noise = 0.03;        ///< noise standard deviation / channel RMS [-]
@@ -29,6 +36,12 @@ struct SyntheticOptions {
 /// column `<g>_reading_in` (the gauge has a [gauge.instrument], coupling/crossing.hpp), its
 /// values replace `<g>_defl_in`, so the compare/ channel G<g> is the reading. In place.
 void UseGaugeReadings(TimeHistory& h);
+
+/// Checks `o` for run `run` of model `m` before it is simulated, each rule naming its option:
+/// finite values within the limits above, channels of the model listed once each, at least 2
+/// samples in the run (--rate, --t-begin), and the record's size (estimated) at most the
+/// experiment's [solver] max_history_mb (the limit of `vbi run`'s histories). Throws InputError.
+void CheckSyntheticOptions(const StudyModel& m, const RunSpec& run, const SyntheticOptions& o);
 
 /// The CSV text of a synthetic record of the simulated run `outcome` of model `m`.
 std::string SyntheticCsv(const StudyModel& m, const RunOutcome& outcome, const SyntheticOptions& o);

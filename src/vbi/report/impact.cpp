@@ -92,6 +92,13 @@ ImpactResult RunImpact(const ImpactOptions& o, const fs::path& experiment_file,
     speeds = {30 * unit::kMph, 50 * unit::kMph, 70 * unit::kMph};
     texts = {"30 mph", "50 mph", "70 mph"};
   }
+  const long long crossings = static_cast<long long>(o.samples) * static_cast<long long>(o.classes.size()) *
+                              static_cast<long long>(speeds.size());
+  if (o.samples > kMaxImpactSamples || crossings > kMaxImpactCrossings)
+    throw InputError(fmt::format("--samples {}: {} samples x {} classes x {} speeds = {} crossings; at most {} "
+                                 "samples and {} crossings (every value is kept for the quantiles)",
+                                 o.samples, o.samples, o.classes.size(), speeds.size(), crossings,
+                                 kMaxImpactSamples, kMaxImpactCrossings));
   const BridgeSpec bspec = LoadBridgeFile(o.bridge);
   double L = 0;
   for (const auto& s : bspec.spans) L += s.length;

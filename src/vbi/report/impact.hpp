@@ -19,6 +19,12 @@
 
 namespace vbi {
 
+/// Size limits, checked before anything runs (every sample's values are held for the
+/// quantiles and written to samples.csv): samples per class and speed, and crossings in all
+/// (samples x classes x speeds).
+inline constexpr int kMaxImpactSamples = 100000;
+inline constexpr long long kMaxImpactCrossings = 200000;
+
 struct ImpactOptions {
   std::filesystem::path bridge, vehicle;
   std::vector<std::string> classes = {"A", "B", "C"};  ///< ISO 8608 classes

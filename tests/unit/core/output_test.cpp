@@ -71,6 +71,23 @@ std::string ErrorOf(const std::function<void()>& f) {
   return "(no InputError)";
 }
 
+// The InputError `f` throws in another process (a fork: flock locks belong to the open file,
+// not the thread); "(no InputError)" if it throws none.
+std::string ErrorInAnotherProcess(const fs::path& scratch, const std::function<void()>& f) {
+  const fs::path file = scratch / "child.txt";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    std::ofstream(file) << ErrorOf(f);
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const std::string e = ReadAll(file);
+  fs::remove(file);
+  return e;
+}
+
 TEST(core_OutputDir, TrailingSlashAndDotNameTheFolderItself) {
   Scratch s;
   WriteOutput(s.root / "out", false, "first\n");
@@ -127,21 +144,7 @@ TEST(core_OutputDir, SecondWriterOfOneTargetFailsWithTheFirstsPid) {
   std::string e;
   {
     OutputDir first(s.root / "out", false);
-    // Another process (a fork: flock locks belong to the open file, not the thread).
-    const pid_t child = ::fork();
-    if (child == 0) {
-      try {
-        OutputDir second(s.root / "out", false);
-        ::_exit(0);
-      } catch (const InputError& x) {
-        std::ofstream(s.root / "child.txt") << x.what();
-        ::_exit(2);
-      }
-    }
-    int status = 0;
-    ::waitpid(child, &status, 0);
-    EXPECT_EQ(WEXITSTATUS(status), 2);
-    e = ReadAll(s.root / "child.txt");
+    e = ErrorInAnotherProcess(s.root, [&] { OutputDir second(s.root / "out", false); });
     first.Open("result.txt") << "first\n";
     first.Commit();
   }
@@ -250,20 +253,7 @@ TEST(core_OutputFile, SecondWriterFailsAndAFileThatAppearsIsNotReplaced) {
   std::string e;
   {
     OutputFile first(s.root / "r.csv", false, kSig);
-    const pid_t child = ::fork();
-    if (child == 0) {
-      try {
-        OutputFile second(s.root / "r.csv", false, kSig);
-        ::_exit(0);
-      } catch (const InputError& x) {
-        std::ofstream(s.root / "child.txt") << x.what();
-        ::_exit(2);
-      }
-    }
-    int status = 0;
-    ::waitpid(child, &status, 0);
-    EXPECT_EQ(WEXITSTATUS(status), 2);
-    e = ReadAll(s.root / "child.txt");
+    e = ErrorInAnotherProcess(s.root, [&] { OutputFile second(s.root / "r.csv", false, kSig); });
     // Something else creates the file while the first computes: it is kept.
     std::ofstream(s.root / "r.csv") << "someone else's\n";
     first.Write("mine");
@@ -272,7 +262,6 @@ TEST(core_OutputFile, SecondWriterFailsAndAFileThatAppearsIsNotReplaced) {
   EXPECT_NE(e.find(fmt::format("another vbi process (PID {}) is writing this output file", ::getpid())),
             std::string::npos) << e;
   EXPECT_EQ(ReadAll(s.root / "r.csv"), "someone else's\n");
-  fs::remove(s.root / "child.txt");
   EXPECT_TRUE(s.Hidden().empty()) << fmt::format("{}", fmt::join(s.Hidden(), " "));
 }
 
