@@ -83,8 +83,10 @@ CLI::Validator Number(double lo, double hi, bool lo_open, const std::string& wha
 CLI::Validator QuantityOf(const Dim& d, bool positive, const std::string& example) {
   return CLI::Validator(
       [=](std::string& v) -> std::string {
-        const std::string rule = fmt::format("expected a finite {} {} with its unit, e.g. \"{}\"",
-                                             positive ? "positive" : "non-negative", DescribeDim(d), example);
+        std::string what = DescribeDim(d);  // "a length, e.g. ..." -> "a length"
+        what = what.substr(0, what.find(", e.g."));
+        const std::string rule = fmt::format("expected {} (finite, {}) with its unit, e.g. \"{}\"", what,
+                                             positive ? "> 0" : ">= 0", example);
         Quantity q;
         try {
           q = ParseQuantity(v);

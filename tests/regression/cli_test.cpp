@@ -1087,19 +1087,21 @@ TEST(CliOptions, BadNumbersAreLocatedInputErrors) {
   Sandbox s;
   const std::string exp = s.experiment().string(), bridge = (kSource / "bridges/brushy_creek.toml").string();
   const std::string truck = (kSource / "vehicles/brushy_creek_truck.toml").string();
+  // (every output in the sandbox, should a value be accepted)
+  const std::string out = s.out().string(), csv = (s.root() / "x.csv").string();
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"diagnose", exp, "--measured-scales", exp, "--speeds", "abc"}, "--speeds: \"abc\": item \"abc\": must be a whole number"},
       {{"diagnose", exp, "--measured-scales", exp, "--speeds", "99999999999"}, "--speeds"},
       {{"diagnose", exp, "--measured-scales", exp, "--fit", "R-9"}, "--fit"},
-      {{"synthesize", exp, "--run", "N_30mph_coupled", "--out", "x.csv", "--seed", "-1"}, "--seed: \"-1\""},
-      {{"impact", bridge, "--vehicle", truck, "--seed", "-1"}, "--seed: \"-1\""},
-      {{"impact", bridge, "--vehicle", truck, "--speeds", "30 mph,abc"}, "--speeds"},
-      {{"impact", bridge, "--vehicle", truck, "--classes", "A,Z"}, "--classes"},
-      {{"impact", bridge, "--vehicle", truck, "--samples", "1e3"}, "--samples: \"1e3\""},
-      {{"run", exp, "--threads", "0x10"}, "--threads: \"0x10\""},
-      {{"run", exp, "--dt", "nan ms"}, "--dt"},
+      {{"synthesize", exp, "--run", "N_30mph_coupled", "--out", csv, "--seed", "-1"}, "--seed: \"-1\""},
+      {{"impact", bridge, "--vehicle", truck, "--out", out, "--seed", "-1"}, "--seed: \"-1\""},
+      {{"impact", bridge, "--vehicle", truck, "--out", out, "--speeds", "30 mph,abc"}, "--speeds"},
+      {{"impact", bridge, "--vehicle", truck, "--out", out, "--classes", "A,Z"}, "--classes"},
+      {{"impact", bridge, "--vehicle", truck, "--out", out, "--samples", "1e3"}, "--samples: \"1e3\""},
+      {{"run", exp, "--out", out, "--threads", "0x10"}, "--threads: \"0x10\""},
+      {{"run", exp, "--out", out, "--dt", "nan ms"}, "--dt"},
       {{"bench", exp, "--run", "N_30mph_coupled", "--repeat", "99999999999"}, "--repeat"},
-      {{"modes", bridge, "--modes", "-3"}, "--modes"},
+      {{"modes", bridge, "--out", out, "--modes", "-3"}, "--modes"},
   };
   for (const auto& [args, message] : cases) {
     SCOPED_TRACE(fmt::format("{}", fmt::join(args, " ")));
