@@ -1284,7 +1284,7 @@ TEST_P(CliEveryOption, BadValuesExitTwoNamingTheOption) {
   const Walked& base = bases.at(command);
   const std::string folder = (s.root() / "experiments").string();
   const std::vector<std::string> values = {"", "nan", "inf", "-1", "1e400", "99999999999999999999", "abc", "0x10",
-                                           folder};
+                                           "5 kg", folder};  // (5 kg: a wrong unit wherever a unit is asked)
   int walked = 0;
   for (const std::string& option : ValueOptions(s, command)) {
     for (const std::string& value : values) {
