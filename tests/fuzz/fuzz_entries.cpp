@@ -10,6 +10,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -25,6 +26,7 @@
 #include "vbi/road/profile_spec.hpp"
 #include "vbi/study/experiment.hpp"
 #include "vbi/vehicle/vehicle_file.hpp"
+#include "app/option_checks.hpp"
 
 namespace vbi::fuzz {
 namespace {
@@ -147,7 +149,69 @@ void ProfileCsv(std::string_view in) {
   Require(p.s.size() == p.z.size() && p.s.size() >= 2, "a profile needs two samples");
   for (std::size_t i = 0; i < p.s.size(); ++i) {
     Require(std::isfinite(p.s[i]) && std::isfinite(p.z[i]), "a profile sample is not finite");
+    // What vbi profile's periodogram and IRI need: values within the reader's bounds.
+    Require(std::abs(p.z[i]) <= kMaxProfileElevation && std::abs(p.s[i]) <= kMaxProfileStation,
+            "a profile sample is beyond the reader's bounds");
     Require(i == 0 || p.s[i] > p.s[i - 1], "profile stations do not strictly increase");
+  }
+}
+
+// A command-line option value through the validators every subcommand declares its options
+// with (src/app/option_checks.hpp): the first byte picks one, the rest is the value. A
+// validator returns "" or a message, never throws; a message is short whatever the value; an
+// accepted value is what the option's conversion then reads (decimal, in range, finite).
+void OptionValue(std::string_view in) {
+  if (in.empty()) return;
+  struct Check {
+    CLI::Validator v;
+    int kind;  // 0 integer [0, 4096], 1 unsigned 64, 2 number (0, 1e6], 3 time > 0, 4 list, 5 text
+  };
+  static const std::vector<Check> checks = {
+      {cli::Integer(0, 4096, "worker threads"), 0},
+      {cli::Unsigned64("seed"), 1},
+      {cli::Number(0, 1e6, true, "rate"), 2},
+      {cli::QuantityOf(dim::kTime, true, "0.5 ms"), 3},
+      {cli::List(cli::Integer(1, 200, "mph"), "10,30"), 4},
+      {cli::List(cli::QuantityOf(dim::kVelocity, true, "30 mph"), "30 mph"), 4},
+      {cli::List(CLI::IsMember({"A", "B", "C"}), "A,B"), 4},
+      {cli::NonEmpty("--out x"), 5},
+  };
+  const Check& c = checks[static_cast<unsigned char>(in[0]) % checks.size()];
+  std::string value(in.substr(1));
+  const std::string message = c.v(value);
+  Require(message.size() < 2000, "an option message echoes a huge value");
+  if (!message.empty()) return;
+  switch (c.kind) {
+    case 0: {
+      char* end = nullptr;
+      errno = 0;
+      const long long x = std::strtoll(value.c_str(), &end, 10);
+      Require(errno == 0 && *end == '\0' && x >= 0 && x <= 4096, "an accepted integer is not one in range");
+      break;
+    }
+    case 1: {
+      char* end = nullptr;
+      errno = 0;
+      std::strtoull(value.c_str(), &end, 10);
+      Require(errno == 0 && *end == '\0' && value.find('-') == std::string::npos, "an accepted seed is not one");
+      break;
+    }
+    case 2: {
+      char* end = nullptr;
+      const double x = std::strtod(value.c_str(), &end);
+      Require(*end == '\0' && std::isfinite(x) && x > 0 && x <= 1e6, "an accepted number is not one in range");
+      break;
+    }
+    case 3: {
+      const Quantity q = ParseQuantity(value);  // accepted: must parse
+      Require(q.dim == dim::kTime && std::isfinite(q.si) && q.si > 0, "an accepted time is not one");
+      break;
+    }
+    case 4:
+      Require(!cli::SplitList(value).empty(), "an accepted list has no item");
+      break;
+    default:
+      Require(!value.empty(), "an accepted text is empty");
   }
 }
 
@@ -162,6 +226,7 @@ const std::vector<Entry>& Entries() {
       {"csv", "generic CSV (ParseCsvTable, ParseNumericCsv)", CsvText},
       {"measured", "a measured time-history CSV (ParseMeasuredData)", Measured},
       {"profile_csv", "a measured-profile CSV (ReadProfileCsv)", ProfileCsv},
+      {"option_values", "a command-line option value (src/app/option_checks.hpp)", OptionValue},
   };
   return entries;
 }
