@@ -364,7 +364,7 @@ int CmdSynthesize(const fs::path& experiment, const ModelOverlay& overlay, const
   if (!spec) throw InputError(fmt::format("{}: no run \"{}\"", experiment.string(), run));
   // Options and size before anything runs; the output file's rules before the run too.
   CheckSyntheticOptions(m, *spec, so);
-  std::vector<fs::path> inputs = {experiment, m.experiment.vehicle_file};
+  std::vector<fs::path> inputs = {experiment, m.experiment.vehicle_file, spec->vehicle};
   if (m.experiment.has_bridge()) inputs.push_back(m.experiment.bridge_file);
   for (const auto& p : m.experiment.profiles)
     for (const auto& f : p.features)
