@@ -11,6 +11,8 @@
 
 #include <fmt/format.h>
 
+#include "vbi/core/csv_table.hpp"
+
 namespace vbi::cli {
 namespace {
 
@@ -91,7 +93,7 @@ CLI::Validator QuantityOf(const Dim& d, bool positive, const std::string& exampl
         try {
           q = ParseQuantity(v);
         } catch (const std::invalid_argument& e) {
-          return fmt::format("{}: {}; {}", Shown(v), e.what(), rule);
+          return fmt::format("{}: {}; {}", Shown(v), CutForMessage(e.what(), 200), rule);  // it may quote v
         }
         if (!(q.dim == d) || !std::isfinite(q.si) || (positive ? !(q.si > 0) : !(q.si >= 0)))
           return fmt::format("{}: {}", Shown(v), rule);
