@@ -141,7 +141,8 @@ CLI::Validator List(const CLI::Validator& item, const std::string& example) {
           if (b == std::string::npos) return fmt::format("{}: an empty item; {}", Shown(v), rule);
           std::string t = x.substr(b, e - b + 1);
           if (!seen.insert(t).second) return fmt::format("{}: {} is listed twice", Shown(v), Shown(t));
-          if (const std::string p = item(t); !p.empty()) return fmt::format("{}: item {}", Shown(v), p);
+          // (an item validator of CLI11's own, IsMember, quotes the item whole: cut)
+          if (const std::string p = item(t); !p.empty()) return fmt::format("{}: item {}", Shown(v), CutForMessage(p, 200));
           ++n;
         }
         if (n == 0 || v.back() == ',') return fmt::format("{}: {}", Shown(v), n == 0 ? "an empty list; " + rule : "an empty item; " + rule);
