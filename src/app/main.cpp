@@ -23,6 +23,7 @@
 
 #include "vbi/bridge/bridge_spec.hpp"
 #include "vbi/core/config.hpp"
+#include "vbi/core/csv_table.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/output.hpp"
 #include "vbi/core/output_units.hpp"
@@ -57,6 +58,20 @@ double ParseTimeOption(const std::string& text) {
   if (!(q.dim == dim::kTime) || !(q.si > 0))
     throw InputError(fmt::format("--dt \"{}\": expected a positive time, e.g. \"0.5 ms\"", text));
   return q.si;
+}
+
+// An error message as printed: every line at most 1000 characters (a value of any size may
+// be quoted in it; CsvProblems and the option validators cut theirs already).
+std::string Printed(std::string_view message) {
+  std::string out;
+  for (std::size_t b = 0; b <= message.size();) {
+    std::size_t e = message.find('\n', b);
+    if (e == std::string_view::npos) e = message.size();
+    out += CutForMessage(message.substr(b, e - b), 1000);
+    if (e < message.size()) out += '\n';
+    b = e + 1;
+  }
+  return out;
 }
 
 // A file named on the command line: exists and is a file (the project's message, exit 2).
@@ -247,7 +262,7 @@ int CmdCheck(const std::vector<std::string>& files, const ModelOverlay& command_
       else throw InputError(fmt::format("{}: kind = \"{}\": must be bridge, vehicle, experiment or overlay", file, kind));
       fmt::print("{}: ok ({}{})\n", file, kind, note);
     } catch (const InputError& e) {
-      fmt::print(std::cerr, "{}\n", e.what());
+      fmt::print(std::cerr, "{}\n", Printed(e.what()));
       ++bad;
     }
   }
@@ -536,7 +551,9 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // The project's style and exit code for a bad command line, as for a bad file.
-    fmt::print(std::cerr, "error: {}\n(vbi --help, or vbi COMMAND --help, lists the options)\n", e.what());
+    // (CLI11's own messages quote a value whole: a huge one is cut)
+    fmt::print(std::cerr, "error: {}\n(vbi --help, or vbi COMMAND --help, lists the options)\n",
+               Printed(e.what()));
     return 2;
   }
   try {
@@ -585,13 +602,13 @@ int main(int argc, char** argv) {
       return CmdSynthesize(file, CommandLineOverlay({}, sets, unsets), only_runs.front(), o, so, out_file, force, cmd);
     }
   } catch (const InputError& e) {
-    fmt::print(std::cerr, "error: {}\n", e.what());
+    fmt::print(std::cerr, "error: {}\n", Printed(e.what()));
     return 2;
   } catch (const SolverError& e) {
-    fmt::print(std::cerr, "solver error: {}\n", e.what());
+    fmt::print(std::cerr, "solver error: {}\n", Printed(e.what()));
     return 3;
   } catch (const std::exception& e) {
-    fmt::print(std::cerr, "internal error: {}\n", e.what());
+    fmt::print(std::cerr, "internal error: {}\n", Printed(e.what()));
     return 4;
   }
   return 0;
