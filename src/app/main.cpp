@@ -8,6 +8,7 @@
 //   vbi check FILE.toml... [--overlay F]... [--set K=V]...   reads and validates data files
 //                                     (an overlay file against its experiment), every problem
 //   vbi bench EXPERIMENT.toml --run NAME [--repeat N]   solve-only timing of one crossing
+//                                     (an OVERLAY.toml: the experiment it names, with it)
 // Exit codes: 0 ok, 2 bad input, 3 solver failure, 4 internal error.
 #include <chrono>
 #include <cmath>
@@ -269,11 +270,12 @@ int CmdCheck(const std::vector<std::string>& files, const ModelOverlay& command_
   return bad ? 2 : 0;
 }
 
-int CmdBench(const std::string& file, const StudyOverrides& o, const std::string& run, int repeat) {
-  StudyModel m = LoadStudy(file, o);
+int CmdBench(const fs::path& file, const ModelOverlay& overlay, const StudyOverrides& o,
+             const std::string& run, int repeat) {
+  StudyModel m = LoadStudy(file, o, overlay);
   const RunSpec* r = m.experiment.runs.size() == 1 ? &m.experiment.runs.front() : nullptr;
   if (!r)
-    throw InputError(fmt::format("{}: --run {}: bench times one run; the pattern names {}", file, run,
+    throw InputError(fmt::format("{}: --run {}: bench times one run; the pattern names {}", file.string(), run,
                                  m.experiment.runs.size()));
   double best = 1e300, total = 0;
   long steps = 0;
@@ -471,7 +473,7 @@ int main(int argc, char** argv) {
   check->add_option("--unset", unsets, "remove a model key if present, KEY (repeatable; before --set)")->allow_extra_args(false);
 
   CLI::App* bench = app.add_subcommand("bench", "time one crossing, solve only");
-  bench->add_option("experiment", file, "experiment file")->required();
+  bench->add_option("experiment", file, "experiment file (or an overlay file naming one)")->required();
   bench->add_option("--run", only_runs, "run name")->required()->expected(1)->check(cli::NonEmpty("--run N_30mph_coupled"));
   bench->add_option("--bridge-form", bridge_form, "override the bridge form")->check(CLI::IsMember({"fe", "modal"}));
   bench->add_option("--dt", dt_text, "override the time step, with unit")->check(cli::QuantityOf(dim::kTime, true, "0.5 ms"));
@@ -583,7 +585,9 @@ int main(int argc, char** argv) {
     if (check->parsed()) return CmdCheck(files, CommandLineOverlay(overlay_files, sets, unsets), overlay_files);
     if (bench->parsed()) {
       o.only_runs = only_runs;
-      return CmdBench(file, o, only_runs.front(), repeat);
+      // (an overlay file times the experiment it names with it applied, as vbi run does)
+      const auto [experiment, overlay] = ExperimentAndOverlay(file, ModelOverlay{}, {});
+      return CmdBench(experiment, overlay, o, only_runs.front(), repeat);
     }
     if (diagnose->parsed()) {
       const auto [experiment, overlay] = ExperimentAndOverlay(file, CommandLineOverlay(overlay_files, sets, unsets), overlay_files);
