@@ -184,19 +184,26 @@ double FitTimeOffset(const MeasuredData& m, const SimulatedSeries& s, double min
                                  "is): no time offset can be fitted; give the offset or a "
                                  "front_station column", m.file));
 
+  // Both clocks from their own first sample: an epoch clock (t ~ 1.7e9 s, resolution 2e-7 s)
+  // then costs no resolution in the offset, and the searches below work on small numbers.
+  const double m0 = m.t.front(), s0 = s.t.front();
+  std::vector<double> mt(m.t), st(s.t);
+  for (double& t : mt) t -= m0;
+  for (double& t : st) t -= s0;
+
   // Coarse: both records on uniform grids of step h, linear cross-correlation by FFT.
-  const double span = std::max(m.t.back() - m.t.front(), s.t.back() - s.t.front());
-  const double h = std::max(MedianStep(m.t), span / 262144.0);  // at most ~2^18 grid points
+  const double span = std::max(mt.back(), st.back());
+  const double h = std::max(MedianStep(mt), span / 262144.0);  // at most ~2^18 grid points
   const auto grid = [h](double t0, double t1) {
     std::vector<double> g(static_cast<std::size_t>(std::floor((t1 - t0) / h + 1e-6)) + 1);
     for (std::size_t k = 0; k < g.size(); ++k) g[k] = std::min(t0 + double(k) * h, t1);
     return g;
   };
-  const std::vector<double> um = grid(m.t.front(), m.t.back()), us = grid(s.t.front(), s.t.back());
+  const std::vector<double> um = grid(0.0, mt.back()), us = grid(0.0, st.back());
   const std::size_t Nm = um.size(), Ns = us.size(), N = FftSize(Nm + Ns);
   std::vector<double> total(N, 0.0);
   for (const NormPair& p : pairs) {
-    std::vector<double> a = ResampleLinear(m.t, p.m, um), b = ResampleLinear(s.t, p.s, us);
+    std::vector<double> a = ResampleLinear(mt, p.m, um), b = ResampleLinear(st, p.s, us);
     a.resize(N, 0.0);
     b.resize(N, 0.0);
     const std::vector<double> r = CrossCorrelate(a, b);
@@ -227,33 +234,36 @@ double FitTimeOffset(const MeasuredData& m, const SimulatedSeries& s, double min
     const double den = y0 - 2 * y1 + y2;
     if (den < 0) frac = std::clamp(0.5 * (y0 - y2) / den, -0.5, 0.5);
   }
-  const double tau_grid = s.t.front() + (double(best) + frac) * h - m.t.front();
+  const double tau_grid = (double(best) + frac) * h;  // on the re-based clocks
 
   // Fine: golden-section search of the exact objective within ±kFineSteps h (the coarse sum is
-  // biased by up to a few steps where the measured window cuts a signal).
+  // biased by up to a few steps where the measured window cuts a signal), to 1e-4 h: 24
+  // iterations; bounded, and stopped where rounding no longer shrinks the interval.
   constexpr double kFineSteps = 4;
   const double phi = (std::sqrt(5.0) - 1) / 2;
   double a = tau_grid - kFineSteps * h, b = tau_grid + kFineSteps * h;
   double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
-  double f1 = Objective(pairs, m.t, s.t, x1), f2 = Objective(pairs, m.t, s.t, x2);
-  while (b - a > 1e-4 * h) {
+  double f1 = Objective(pairs, mt, st, x1), f2 = Objective(pairs, mt, st, x2);
+  for (int iter = 0; iter < 100 && b - a > 1e-4 * h; ++iter) {
+    const double width = b - a;
     if (f1 > f2) {
       b = x2;
       x2 = x1;
       f2 = f1;
       x1 = b - phi * (b - a);
-      f1 = Objective(pairs, m.t, s.t, x1);
+      f1 = Objective(pairs, mt, st, x1);
     } else {
       a = x1;
       x1 = x2;
       f1 = f2;
       x2 = a + phi * (b - a);
-      f2 = Objective(pairs, m.t, s.t, x2);
+      f2 = Objective(pairs, mt, st, x2);
     }
+    if (!(b - a < width)) break;  // no progress: the resolution of the clocks is reached
   }
   const double tau = 0.5 * (a + b);
-  if (correlation) *correlation = Objective(pairs, m.t, s.t, tau);
-  return tau;
+  if (correlation) *correlation = Objective(pairs, mt, st, tau);
+  return tau + (s0 - m0);  // t_sim = t_measured + offset on the files' own clocks
 }
 
 AlignedSignals Align(const MeasuredData& m, const SimulatedSeries& s, const AlignOptions& o) {

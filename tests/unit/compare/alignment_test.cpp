@@ -52,6 +52,21 @@ TEST(Alignment, CrossCorrelationExactWithoutNoise) {
   EXPECT_NEAR(FitTimeOffset(m, Sim()), kOffset, kOffsetTolExact);
 }
 
+// A measured clock in Unix-epoch seconds (issue 16: the golden-section search never ended once
+// the offset's rounding step exceeded its 1e-4 h tolerance), and far larger clocks: the search is
+// bounded and the offset found to what the clock's resolution allows.
+TEST(Alignment, EpochAndHugeClocksEndAndFindTheOffset) {
+  for (const double clock : {1734857000.0, 1e10, 1e12}) {
+    const MeasuredData m = test::MakeMeasurement(kIds, kKinds, kSignals, clock + 100.0, clock + 103.5,
+                                                 kMeasDt, kOffset - clock, 0.0);
+    const double resolution = clock * 2.3e-16;  // spacing of doubles near the clock
+    const double tol = kOffsetTolExact + 4 * resolution;
+    EXPECT_NEAR(FitTimeOffset(m, Sim()) - (kOffset - clock), 0.0, tol) << "clock " << clock;
+    const AlignedSignals al = Align(m, Sim());
+    EXPECT_GT(al.alignment.kept, 1000) << "clock " << clock;
+  }
+}
+
 TEST(Alignment, CrossCorrelationOnAShortMeasurementInsideTheSimulation) {
   // Gauge only, measured over 1.5 s of the 4 s simulation, 2 % noise.
   const MeasuredData m = test::MakeMeasurement({"G1"}, {ChannelKind::kGauge}, {kSignals[0]}, 5.0,
