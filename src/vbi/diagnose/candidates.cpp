@@ -2,11 +2,13 @@
 #include "vbi/diagnose/candidates.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "vbi/compare/channels.hpp"
+#include "vbi/core/error.hpp"
 
 namespace vbi {
 
@@ -267,6 +269,16 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
     }
   }
   return c;
+}
+
+void CheckCandidateNames(const std::vector<std::string>& asked, const std::vector<CandidateEffect>& candidates) {
+  std::vector<std::string> names = {"none"};
+  for (const auto& c : candidates)
+    if (std::find(names.begin(), names.end(), c.name) == names.end()) names.push_back(c.name);
+  for (const auto& a : asked)
+    if (std::find(names.begin(), names.end(), a) == names.end())
+      throw InputError(fmt::format("--candidates: \"{}\" is not a candidate of this diagnosis; the "
+                                   "candidates are: {}", a, fmt::join(names, ", ")));
 }
 
 }  // namespace vbi

@@ -100,6 +100,10 @@ CandidateEffect TyreEnvelopingCandidate(double own_envelope, const std::string& 
 
 /// The candidates for diagnosing runs `run_indices` (indices into m.experiment.runs, each from a
 /// [[run]] table) of the loaded model, `none` first.
+/// Throws InputError when a name asked for (`--candidates`) is none of `candidates`' (or
+/// "none"): a misspelt name is an error listing the names, never a silently dropped candidate.
+void CheckCandidateNames(const std::vector<std::string>& asked, const std::vector<CandidateEffect>& candidates);
+
 std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
                                                 const std::vector<int>& run_indices,
                                                 const CandidateHints& hints = {});

@@ -340,6 +340,7 @@ Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
 
   // Candidates, each fitted.
   std::vector<CandidateEffect> effects = StandardCandidates(m0, run_index, hints);
+  CheckCandidateNames(opt.only, effects);
   double best_rss = INFINITY;
   std::vector<double> best_residual;
   std::vector<std::vector<std::pair<int, int>>> segments;

@@ -643,7 +643,9 @@ Ih35Diagnosis DiagnoseIh35(const fs::path& experiment, const ModelOverlay& base,
   for (int round = 0; round < std::max(1, o.max_effects); ++round) {
     StudyModel m = LoadStudy(experiment, o.overrides, current);
     Ih35Round R;
-    for (auto& eff : ScaleCandidates(m, tmp)) {
+    std::vector<CandidateEffect> candidates = ScaleCandidates(m, tmp);
+    if (round == 0) CheckCandidateNames(o.only_candidates, candidates);
+    for (auto& eff : candidates) {
       if (used.count(eff.name)) continue;
       if (!o.only_candidates.empty() && eff.name != "none" &&
           std::find(o.only_candidates.begin(), o.only_candidates.end(), eff.name) == o.only_candidates.end())

@@ -131,6 +131,21 @@ TEST(Diagnose, MalformedMeasuredFileIsLocatedAndLeavesNoOutput) {
 
 // A run from a [[sweep]] is diagnosed through an appended [[run]] copy "<run>_diagnosed" that the
 // candidates change and the updated overlay keeps.
+// A misspelt --candidates name is an error listing the names (issue 16: it was dropped
+// silently and the diagnosis named `none`), raised before any candidate is fitted.
+TEST(Diagnose, AnUnknownCandidateNameIsAnErrorListingTheNames) {
+  DiagnoseOptions o;
+  o.only = {"suspension_frictoin"};
+  try {
+    (void)Diagnose(kExperiment, {}, {{"N_30mph", kRoot / "experiments/data/diagnosis/N_30mph.csv"}}, o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("\"suspension_frictoin\" is not a candidate"), std::string::npos) << m;
+    EXPECT_NE(m.find("suspension_friction, bridge_damping"), std::string::npos) << m;
+  }
+}
+
 TEST(Diagnose, RunFromASweep) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("vbi_diag_sweep_{}", ::getpid());
   fs::create_directories(dir);
