@@ -39,15 +39,7 @@ class Evaluator {
             std::vector<MeasuredData> data)
       : experiment_(std::move(experiment)), o_(std::move(o)), base_(std::move(base)),
         runs_(std::move(runs)), data_(std::move(data)) {
-    for (const auto& d : data_) {
-      std::vector<double> rms;
-      for (const auto& c : d.channels) {
-        double ss = 0;
-        for (double v : c.values) ss += v * v;
-        rms.push_back(std::sqrt(ss / std::max<std::size_t>(1, c.values.size())));
-      }
-      rms_.push_back(rms);
-    }
+    rms_.resize(data_.size());  // per evaluation (Run)
   }
 
   Evaluation Run(const ModelOverlay& extra, bool keep) {
@@ -64,6 +56,19 @@ class Evaluator {
       const ModelChannels mc = ModelChannels::Of(c);
       AlignedSignals a = AlignToHistory(data_[k], out.history, mc);
       const int n = static_cast<int>(data_[k].t.size());
+      // Each channel's residual is normalised by the RMS of its measured values over the samples
+      // compared (those inside the simulated span), the one definition of NRMSE everywhere
+      // (compare/metrics.hpp): a record longer than the simulation must not dilute it. (The set
+      // compared moves only where the alignment moves a sample across the simulation's ends,
+      // where the residual itself changes by that sample.)
+      rms_[k].clear();
+      for (std::size_t ch = 0; ch < data_[k].channels.size(); ++ch) {
+        const int ai = a.Index(data_[k].channels[ch].id);
+        double ss = 0;
+        if (ai >= 0)
+          for (double v : a.measured[static_cast<std::size_t>(ai)]) ss += v * v;
+        rms_[k].push_back(ai >= 0 ? std::sqrt(ss / std::max(1, a.samples())) : 0.0);
+      }
       std::vector<std::pair<int, int>> seg;
       for (std::size_t ch = 0; ch < data_[k].channels.size(); ++ch) {
         const int ai = a.Index(data_[k].channels[ch].id);

@@ -146,6 +146,41 @@ TEST(Diagnose, AnUnknownCandidateNameIsAnErrorListingTheNames) {
   }
 }
 
+// The headline NRMSE is normalised over the samples compared (issue 16: the RMS over the whole
+// file made 7 s of quiet padding turn 0.924 into 1.32). The demonstration record with 7 s of its
+// at-rest first row prepended gives the record's own baseline NRMSE.
+TEST(Diagnose, QuietPaddingBeyondTheSimulationLeavesTheNrmse) {
+  const fs::path dir = fs::temp_directory_path() / fmt::format("vbi_diagnose_pad_{}", ::getpid());
+  fs::create_directories(dir);
+  const fs::path src = kRoot / "experiments/data/diagnosis/N_30mph.csv";
+  std::istringstream in(Slurp(src));
+  std::ostringstream out;
+  std::string line, header;
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line[0] == '#') out << line << "\n";
+    else if (header.empty()) header = line;
+    else rows.push_back(line);
+  }
+  ASSERT_GE(rows.size(), 2u);
+  const double t0 = std::stod(rows[0]), dt = std::stod(rows[1]) - t0;
+  const std::string values = rows[0].substr(rows[0].find(','));
+  out << header << "\n";
+  const int n = static_cast<int>(7.0 / dt);
+  for (int i = n; i > 0; --i) out << fmt::format("{:.6f}", t0 - i * dt) << values << "\n";
+  for (const auto& r : rows) out << r << "\n";
+  const fs::path padded = dir / "N_30mph.csv";
+  std::ofstream(padded) << out.str();
+  DiagnoseOptions o;
+  o.only = {"bridge_damping"};  // (the baseline is what this test is about)
+  const Diagnosis plain = Diagnose(kExperiment, {}, {{"N_30mph", src}}, o);
+  const Diagnosis pad = Diagnose(kExperiment, {}, {{"N_30mph", padded}}, o);
+  fs::remove_all(dir);
+  EXPECT_NEAR(pad.baseline_nrmse, plain.baseline_nrmse, 2e-3 * plain.baseline_nrmse);
+  EXPECT_NEAR(plain.baseline_nrmse, 0.924, 0.002);
+}
+
 TEST(Diagnose, RunFromASweep) {
   const fs::path dir = fs::temp_directory_path() / fmt::format("vbi_diag_sweep_{}", ::getpid());
   fs::create_directories(dir);
