@@ -351,6 +351,12 @@ int CmdDiagnoseScales(const fs::path& experiment, const ModelOverlay& overlay, c
   opt.observations = measured;
   opt.fit_roughness = roughness(fit, "--fit");
   opt.validate_roughness = roughness(validate, "--validate");
+  // Held-out data must be held out: a profile both fitted and validated on would score the fit
+  // on its own data (issue 16).
+  for (int r : opt.validate_roughness)
+    if (std::find(opt.fit_roughness.begin(), opt.fit_roughness.end(), r) != opt.fit_roughness.end())
+      throw InputError(fmt::format("--validate R-{}: the profile is also in --fit {}; held-out "
+                                   "profiles must not be fitted on (e.g. --fit R-1 --validate R-2,R-3,R-4)", r, fit));
   opt.only_classes = SplitList(classes);
   for (const auto& s : SplitList(speeds)) opt.only_speeds.push_back(std::stoi(s));  // checked: --speeds
   opt.only_candidates = only;

@@ -1093,6 +1093,9 @@ TEST(CliOptions, BadNumbersAreLocatedInputErrors) {
       {{"diagnose", exp, "--measured-scales", exp, "--speeds", "abc"}, "--speeds: \"abc\": item \"abc\": must be a whole number"},
       {{"diagnose", exp, "--measured-scales", exp, "--speeds", "99999999999"}, "--speeds"},
       {{"diagnose", exp, "--measured-scales", exp, "--fit", "R-9"}, "--fit"},
+      // (issue 16: held-out profiles must not be fitted on)
+      {{"diagnose", exp, "--measured-scales", exp, "--fit", "R-1", "--validate", "R-2,R-1"},
+       "--validate R-1: the profile is also in --fit R-1"},
       {{"synthesize", exp, "--run", "N_30mph_coupled", "--out", csv, "--seed", "-1"}, "--seed: \"-1\""},
       {{"impact", bridge, "--vehicle", truck, "--out", out, "--seed", "-1"}, "--seed: \"-1\""},
       {{"impact", bridge, "--vehicle", truck, "--out", out, "--speeds", "30 mph,abc"}, "--speeds"},

@@ -45,6 +45,17 @@ NamingDecision NameEffect(std::vector<CandidateScore>& s, int none_index, double
   std::vector<int> order(s.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return s[a].bic < s[b].bic; });
+  // A fit with no degrees of freedom left (as many parameters as independent samples, or more)
+  // explains the data by construction: it is never the best (nor the runner-up), whatever its
+  // BIC (issue 16: 9 parameters fitted to 9 groups "named" at NRMSE 0.0001 ± inf).
+  std::string saturated;
+  std::erase_if(order, [&](int k) {
+    const bool no_dof = k != none_index && s[k].parameters > 0 && s[k].parameters >= n_eff;
+    if (no_dof && saturated.empty())
+      saturated = fmt::format(" ({} fits {} parameters to {:.0f} independent samples: no degrees of "
+                              "freedom left, not a candidate)", s[k].name, s[k].parameters, n_eff);
+    return no_dof;
+  });
   d.best = order.empty() ? -1 : order[0];
   // The runner-up is the best candidate of another effect (two forms of one effect, e.g.
   // Coulomb and leaf friction, are not rivals for the name).
@@ -54,7 +65,7 @@ NamingDecision NameEffect(std::vector<CandidateScore>& s, int none_index, double
   d.margin = d.runner_up >= 0 ? s[d.runner_up].bic - s[d.best].bic : 0;
   d.named = none_index;
   if (d.best < 0 || d.best == none_index) {
-    d.reason = "no candidate scores better than the model as it is (lowest BIC: none)";
+    d.reason = "no candidate scores better than the model as it is (lowest BIC: none)" + saturated;
     return d;
   }
   const double base = s[none_index].nrmse;
@@ -64,17 +75,17 @@ NamingDecision NameEffect(std::vector<CandidateScore>& s, int none_index, double
     d.reason = fmt::format(
         "{} scores best but lowers the NRMSE only by {:.4f} (from {:.4f}); the floor for honest "
         "model-form differences is {:.3f} and {:.0f} % of the baseline",
-        s[d.best].name, d.improvement, base, o.floor_absolute, 100 * o.floor_relative);
+        s[d.best].name, d.improvement, base, o.floor_absolute, 100 * o.floor_relative) + saturated;
     return d;
   }
   if (dbic < o.min_delta_bic) {
     d.reason = fmt::format("{} lowers the NRMSE by {:.4f} but its BIC beats none only by {:.1f} < {:.0f}",
-                           s[d.best].name, d.improvement, dbic, o.min_delta_bic);
+                           s[d.best].name, d.improvement, dbic, o.min_delta_bic) + saturated;
     return d;
   }
   d.named = d.best;
   d.reason = fmt::format("{} lowers the NRMSE from {:.4f} to {:.4f} and its BIC beats none by {:.1f}",
-                         s[d.best].name, base, s[d.best].nrmse, dbic);
+                         s[d.best].name, base, s[d.best].nrmse, dbic) + saturated;
   return d;
 }
 

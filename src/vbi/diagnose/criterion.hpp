@@ -56,7 +56,8 @@ struct NamingDecision {
 double Bic(double rss, double n, double n_eff, int parameters);
 
 /// Fills each score's bic (N samples, N_eff independent) and chooses. `none_index` is the
-/// candidate with no effect (its NRMSE is the baseline).
+/// candidate with no effect (its NRMSE is the baseline). A candidate with as many parameters as
+/// N_eff or more (no degrees of freedom left) is never the best nor the runner-up.
 NamingDecision NameEffect(std::vector<CandidateScore>& scores, int none_index, double n,
                           double n_eff, const NamingOptions& o = {});
 

@@ -127,6 +127,24 @@ TEST(NameEffect, NamingNearTheThresholdUsesTheEffectiveSamples) {
   EXPECT_EQ(s15[NameEffect(s15, 0, n, 15).named].name, "none");
 }
 
+// A fit with no degrees of freedom left is no candidate (issue 16: the reduced IH-35 diagnosis
+// fitted 9 parameters to 9 groups and "named" them at NRMSE 0.0001 ± inf): with 9 independent
+// samples, 9 parameters that explain everything are passed over and the 2-parameter one named.
+TEST(NameEffect, AFitWithNoDegreesOfFreedomLeftIsNeverNamed) {
+  const double n = 9;
+  std::vector<CandidateScore> s = {{"none", 0, n * 0.5 * 0.5, 0.5},
+                                   {"scale_heights", 9, n * 1e-8, 1e-4},
+                                   {"transducer_proud", 2, n * 0.05 * 0.05, 0.05}};
+  const NamingDecision d = NameEffect(s, 0, n, n);
+  EXPECT_EQ(s[d.best].name, "transducer_proud");
+  EXPECT_NE(s[d.runner_up].name, "scale_heights");
+  EXPECT_EQ(s[d.named].name, "transducer_proud");
+  EXPECT_NE(d.reason.find("scale_heights fits 9 parameters to 9 independent samples"), std::string::npos) << d.reason;
+  // Alone with none, the saturated fit leaves `none`.
+  std::vector<CandidateScore> t = {s[0], s[1]};
+  EXPECT_EQ(NameEffect(t, 0, n, n).named, 0);
+}
+
 TEST(NameEffect, NoneBestIsNone) {
   auto s = Scores(0.04, 0.04, 0.04);
   NamingDecision d = NameEffect(s, 0, 1000, 500);
