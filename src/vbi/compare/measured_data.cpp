@@ -1,6 +1,7 @@
 // measured_data.cpp — the measured-data CSV reader (format in measured_data.hpp).
 #include "vbi/compare/measured_data.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -264,6 +265,36 @@ MeasuredData ParseMeasuredData(std::string_view text, const std::string& name,
                             mn.factor, std::move(v)});
   }
   return out;
+}
+
+void CheckComparable(const MeasuredData& d) {
+  std::vector<std::string> problems;
+  const int n = static_cast<int>(d.t.size());
+  if (n < kMinComparedSamples)
+    problems.push_back(fmt::format("{}: {} data row(s); a comparison needs at least {}", d.file, n,
+                                   kMinComparedSamples));
+  for (const MeasuredChannel& c : d.channels) {
+    if (c.values.empty()) continue;
+    const bool force = c.kind == ChannelKind::kTyreForce || c.kind == ChannelKind::kAxleForce;
+    const double bound = force ? 1e7 : 10.0;  // [N], [m]
+    for (std::size_t r = 0; r < c.values.size(); ++r)
+      if (!(std::abs(c.values[r]) <= bound)) {
+        problems.push_back(fmt::format("{}:{}: {} = {:.6g}: beyond {} — not a {} a record can hold",
+                                       d.file, r < d.lines.size() ? d.lines[r] : 0, c.header,
+                                       c.values[r] / c.unit_to_si, force ? "1e7 N" : "10 m",
+                                       force ? "wheel or axle force" : "deflection or axle–frame displacement"));
+        break;  // the first such row of the column
+      }
+    const auto [lo, hi] = std::minmax_element(c.values.begin(), c.values.end());
+    if (*lo == *hi)
+      problems.push_back(fmt::format("{}: column {} is constant (every value {:.6g}): nothing to compare; "
+                                     "leave a stuck or empty channel out", d.file, c.header,
+                                     *lo / c.unit_to_si));
+  }
+  if (problems.empty()) return;
+  std::string m;
+  for (const auto& p : problems) m += (m.empty() ? "" : "\n") + p;
+  throw InputError(m);
 }
 
 MeasuredData ReadMeasuredData(const std::filesystem::path& path, const ModelChannels& model) {

@@ -59,6 +59,14 @@ MeasuredData ParseMeasuredData(std::string_view text, const std::string& name,
                                const ModelChannels& model);
 
 /// Reads a measured CSV file (see ParseMeasuredData).
+/// Checks that a record can be compared with a simulation (vbi diagnose): at least
+/// kMinComparedSamples rows, no constant channel (an all-zero or stuck channel has nothing to
+/// compare and made its NRMSE NaN), and every value within what the channel can physically be
+/// (|deflection, axle–frame| ≤ 10 m, |force| ≤ 1e7 N: a 1e308 value once gave NRMSE 0 → 0).
+/// Throws InputError naming file, line and column of every problem.
+inline constexpr int kMinComparedSamples = 16;
+void CheckComparable(const MeasuredData& d);
+
 MeasuredData ReadMeasuredData(const std::filesystem::path& path, const ModelChannels& model);
 
 }  // namespace vbi

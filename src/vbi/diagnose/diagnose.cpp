@@ -293,6 +293,7 @@ Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
     data.push_back(ReadMeasuredData(measured[k].file, ModelChannels::Of(c)));
     if (data.back().channels.empty())
       throw InputError(fmt::format("{}: no channel to compare (only time/position)", measured[k].file.string()));
+    CheckComparable(data.back());
   }
   Evaluator ev(experiment, opt.overrides, work, run_index, data);
 

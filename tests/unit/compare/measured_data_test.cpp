@@ -36,6 +36,30 @@ std::string ErrorOf(std::string_view text) {
 
 #define EXPECT_HAS(text, part) EXPECT_NE((text).find(part), std::string::npos) << (text)
 
+// What a diagnosis refuses (issue 16): too few rows, a constant channel, a value beyond what
+// the channel can be (each located); a usable record passes.
+TEST(MeasuredData, ComparableRecordsOnly) {
+  auto record = [](int rows, const std::string& g2, int huge_row) {
+    std::string t = "t_s,G1[mm],G2[mm],W1R[kN]\n";
+    for (int r = 0; r < rows; ++r)
+      t += fmt::format("{},{},{},{}\n", 0.01 * r, r == huge_row ? "1e308" : fmt::format("{}", std::sin(r)),
+                       g2.empty() ? fmt::format("{}", std::cos(r)) : g2, 30 + r % 3);
+    return ParseMeasuredData(t, "m.csv", Model());
+  };
+  EXPECT_NO_THROW(CheckComparable(record(20, "", -1)));
+  auto error = [](const MeasuredData& d) {
+    try {
+      CheckComparable(d);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_HAS(error(record(2, "", -1)), "m.csv: 2 data row(s); a comparison needs at least 16");
+  EXPECT_HAS(error(record(20, "0", -1)), "m.csv: column G2[mm] is constant (every value 0)");
+  EXPECT_HAS(error(record(20, "", 5)), "m.csv:7: G1[mm] = 1e+308: beyond 10 m");
+}
+
 TEST(MeasuredData, RunFormWithMetadata) {
   const MeasuredData d = ParseMeasuredData(
       "# synthetic record\n# gauges: LVDT\n"

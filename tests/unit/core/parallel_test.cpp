@@ -22,14 +22,29 @@ TEST(ParallelFor, RunsEveryTaskOnceWhateverTheWorkerCount) {
 }
 
 TEST(ParallelFor, RethrowsTheFirstErrorAndStartsNoNewTask) {
-  std::atomic<int> started{0};
-  EXPECT_THROW(ParallelFor(10000, 2,
+  // One worker: the tasks after the failing one never start (deterministic).
+  int started = 0;
+  EXPECT_THROW(ParallelFor(10000, 1,
                            [&](int i) {
                              ++started;
                              if (i == 3) throw std::runtime_error("task 3");
                            }),
                std::runtime_error);
-  EXPECT_LT(started.load(), 10000);  // the loop stopped taking tasks
+  EXPECT_EQ(started, 4);
+  // Several workers: the error is rethrown once every worker has stopped (which tasks the
+  // others took meanwhile depends on the scheduler, so no count is asserted).
+  std::atomic<int> running{0};
+  EXPECT_THROW(ParallelFor(10000, 3,
+                           [&](int i) {
+                             ++running;
+                             if (i == 3) {
+                               --running;
+                               throw std::runtime_error("task 3");
+                             }
+                             --running;
+                           }),
+               std::runtime_error);
+  EXPECT_EQ(running.load(), 0);  // nothing still running when it returned
 }
 
 TEST(ParallelFor, WorkerCountIsAtLeastOneAndAtMostTheTasks) {
