@@ -38,9 +38,7 @@ class Evaluator {
   Evaluator(fs::path experiment, StudyOverrides o, ModelOverlay base, std::vector<int> runs,
             std::vector<MeasuredData> data)
       : experiment_(std::move(experiment)), o_(std::move(o)), base_(std::move(base)),
-        runs_(std::move(runs)), data_(std::move(data)) {
-    rms_.resize(data_.size());  // per evaluation (Run)
-  }
+        runs_(std::move(runs)), data_(std::move(data)) {}
 
   Evaluation Run(const ModelOverlay& extra, bool keep) {
     ModelOverlay o = base_;
@@ -61,18 +59,18 @@ class Evaluator {
       // (compare/metrics.hpp): a record longer than the simulation must not dilute it. (The set
       // compared moves only where the alignment moves a sample across the simulation's ends,
       // where the residual itself changes by that sample.)
-      rms_[k].clear();
+      std::vector<double> rms_of;
       for (std::size_t ch = 0; ch < data_[k].channels.size(); ++ch) {
         const int ai = a.Index(data_[k].channels[ch].id);
         double ss = 0;
         if (ai >= 0)
           for (double v : a.measured[static_cast<std::size_t>(ai)]) ss += v * v;
-        rms_[k].push_back(ai >= 0 ? std::sqrt(ss / std::max(1, a.samples())) : 0.0);
+        rms_of.push_back(ai >= 0 ? std::sqrt(ss / std::max(1, a.samples())) : 0.0);
       }
       std::vector<std::pair<int, int>> seg;
       for (std::size_t ch = 0; ch < data_[k].channels.size(); ++ch) {
         const int ai = a.Index(data_[k].channels[ch].id);
-        const double rms = rms_[k][ch] > 0 ? rms_[k][ch] : 1.0;
+        const double rms = rms_of[ch] > 0 ? rms_of[ch] : 1.0;
         const int begin = static_cast<int>(e.residual.size());
         for (int i = 0; i < n; ++i) {
           const int j = i - a.alignment.dropped_before;
@@ -109,7 +107,6 @@ class Evaluator {
   ModelOverlay base_;
   std::vector<int> runs_;
   std::vector<MeasuredData> data_;
-  std::vector<std::vector<double>> rms_;
 };
 
 double EffectiveOf(const std::vector<double>& r, const std::vector<std::vector<std::pair<int, int>>>& seg) {
