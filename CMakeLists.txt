@@ -62,7 +62,11 @@ endif()
 # --- The library: one static library per layer (folder of src/vbi), each linking only the
 # layers below it, so dependencies point one way (docs/architecture.md):
 #   core <- road, vehicle, bridge <- coupling <- integrate, compare <- observe <- study
-#        <- report <- diagnose <- app
+#        <- report <- diagnose <- studies <- app      (commandline: core <- commandline <- studies)
+# studies/ holds one sub-folder per study (a plug-in, studies/<name>/*.cpp); a study may not
+# include another study's headers (checked below). Its registration, studies/registry.cpp, is
+# an object library compiled into every program that links `vbi` (a static registrar that no
+# symbol references would be dropped from a static library).
 # vbi_layer(NAME DEPS...) builds src/vbi/NAME/*.cpp into vbi_NAME and checks at configure time
 # that its sources include only headers of NAME itself and of the layers it is allowed to
 # use (DEPS and theirs): an include that points up or sideways is a configure error.
@@ -80,19 +84,33 @@ function(vbi_layer name)
   list(REMOVE_DUPLICATES allowed)
   set(VBI_ALLOWED_${name} ${allowed} PARENT_SCOPE)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/vbi/${name}/*.cpp
-                                   ${CMAKE_SOURCE_DIR}/src/vbi/${name}/*.hpp)
+                                   ${CMAKE_SOURCE_DIR}/src/vbi/${name}/*.hpp
+                                   ${CMAKE_SOURCE_DIR}/src/vbi/${name}/*/*.cpp
+                                   ${CMAKE_SOURCE_DIR}/src/vbi/${name}/*/*.hpp)
   foreach(f ${srcs})
+    file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${f})
+    # (a file in a sub-folder, src/vbi/NAME/<part>/: the part it belongs to)
+    string(REGEX MATCH "^src/vbi/${name}/([a-z0-9_]+)/" in_part "${rel}")
+    set(part "${CMAKE_MATCH_1}")
     file(STRINGS ${f} incs REGEX "^#include \"vbi/[a-z_]+/")
     foreach(inc ${incs})
       string(REGEX REPLACE "^#include \"vbi/([a-z_]+)/.*" "\\1" layer "${inc}")
       if(NOT layer IN_LIST allowed)
-        file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${f})
         message(FATAL_ERROR "${rel}: ${inc}: layer '${name}' may not use layer '${layer}' "
                             "(it may use: ${allowed}); see docs/architecture.md")
+      endif()
+      # Parts of one layer (the studies) are independent of each other (files at the top of the
+      # layer, its interfaces and registry, may use every part).
+      if(layer STREQUAL name AND inc MATCHES "^#include \"vbi/${name}/([a-z0-9_]+)/")
+        if(NOT part STREQUAL "" AND NOT CMAKE_MATCH_1 STREQUAL part)
+          message(FATAL_ERROR "${rel}: ${inc}: '${name}/${part}' may not use '${name}/${CMAKE_MATCH_1}' "
+                              "(each part of ${name}/ stands alone); see docs/architecture.md")
+        endif()
       endif()
     endforeach()
   endforeach()
   list(FILTER srcs INCLUDE REGEX "\\.cpp$")
+  list(FILTER srcs EXCLUDE REGEX "/registry\\.cpp$")
   add_library(vbi_${name} STATIC ${srcs})
   target_include_directories(vbi_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
   target_compile_options(vbi_${name} PRIVATE -Wall -Wextra)
@@ -120,9 +138,16 @@ vbi_layer(study observe integrate)
 vbi_layer(report study)
 vbi_layer(diagnose report)
 target_link_libraries(vbi_diagnose PRIVATE Ceres::ceres)  # fit.cpp
-# `vbi`: every layer, for the CLI, the tests and the benchmarks.
+vbi_layer(commandline core)
+target_include_directories(vbi_commandline SYSTEM PUBLIC ${CLI11_INCLUDE_DIR})
+vbi_layer(studies diagnose commandline)
+add_library(vbi_studies_registry OBJECT ${CMAKE_SOURCE_DIR}/src/vbi/studies/registry.cpp)
+target_link_libraries(vbi_studies_registry PUBLIC vbi_studies)
+target_compile_options(vbi_studies_registry PRIVATE -Wall -Wextra)
+# `vbi`: every layer, for the CLI, the tests and the benchmarks, with the studies registered.
 add_library(vbi INTERFACE)
 target_link_libraries(vbi INTERFACE ${VBI_LAYERS})
+target_sources(vbi INTERFACE $<TARGET_OBJECTS:vbi_studies_registry>)
 
 # --- The CLI.
 file(GLOB VBI_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/app/*.cpp)

@@ -25,13 +25,13 @@
 # The mutants, one a line: id | file | original text | replacement | build targets | test regex
 # (the tests expected to catch it; ctest -R). Texts are exact, without " | " inside.
 MUTANTS=$(cat <<'EOF'
-impact-loaded-length-ft | src/vbi/report/impact.cpp | return span(s) / unit::kFoot; | return span(s); | unit_report_impact_test | ^unit/report/Impact
-impact-interior-support | src/vbi/report/impact.cpp | return 0.5 * (span(k - 1) + span(k)) / unit::kFoot; | return span(k) / unit::kFoot; | unit_report_impact_test | ^unit/report/Impact
-impact-shear-far-reaction | src/vbi/report/impact.cpp | return std::max(x - supports[static_cast<std::size_t>(s)], | return std::min(x - supports[static_cast<std::size_t>(s)], | unit_report_impact_test | ^unit/report/Impact
-impact-aashto-cap | src/vbi/report/impact.cpp | std::min(0.30, 50.0 / (loaded_length_ft + 125.0)) | std::min(0.33, 50.0 / (loaded_length_ft + 125.0)) | unit_report_impact_test | ^unit/report/Impact
-impact-csa-axles | src/vbi/report/impact.cpp | axles >= 3 ? 0.25 | axles > 3 ? 0.25 | unit_report_impact_test | ^unit/report/Impact
-impact-en-dphi-fat | src/vbi/report/impact.cpp | (dphi_fat = 1.3)", 1.30 - 1.0} | (dphi_fat = 1.3)", 1.30} | unit_report_impact_test | ^unit/report/Impact
-impact-lrfd-fatigue | src/vbi/report/impact.cpp | "AASHTO LRFD Table 3.6.2.1-1 fatigue and fracture", 0.15} | "AASHTO LRFD Table 3.6.2.1-1 fatigue and fracture", 0.33} | unit_report_impact_test | ^unit/report/Impact
+impact-loaded-length-ft | src/vbi/studies/impact/impact.cpp | return span(s) / unit::kFoot; | return span(s); | unit_studies_impact_test | ^unit/studies/Impact
+impact-interior-support | src/vbi/studies/impact/impact.cpp | return 0.5 * (span(k - 1) + span(k)) / unit::kFoot; | return span(k) / unit::kFoot; | unit_studies_impact_test | ^unit/studies/Impact
+impact-shear-far-reaction | src/vbi/studies/impact/impact.cpp | return std::max(x - supports[static_cast<std::size_t>(s)], | return std::min(x - supports[static_cast<std::size_t>(s)], | unit_studies_impact_test | ^unit/studies/Impact
+impact-aashto-cap | src/vbi/studies/impact/impact.cpp | std::min(0.30, 50.0 / (loaded_length_ft + 125.0)) | std::min(0.33, 50.0 / (loaded_length_ft + 125.0)) | unit_studies_impact_test | ^unit/studies/Impact
+impact-csa-axles | src/vbi/studies/impact/impact.cpp | axles >= 3 ? 0.25 | axles > 3 ? 0.25 | unit_studies_impact_test | ^unit/studies/Impact
+impact-en-dphi-fat | src/vbi/studies/impact/impact.cpp | (dphi_fat = 1.3)", 1.30 - 1.0} | (dphi_fat = 1.3)", 1.30} | unit_studies_impact_test | ^unit/studies/Impact
+impact-lrfd-fatigue | src/vbi/studies/impact/impact.cpp | "AASHTO LRFD Table 3.6.2.1-1 fatigue and fracture", 0.15} | "AASHTO LRFD Table 3.6.2.1-1 fatigue and fracture", 0.33} | unit_studies_impact_test | ^unit/studies/Impact
 fit-inflation | src/vbi/diagnose/fit.cpp | lu.inverse() * s2 * std::max(1.0, inflation) | lu.inverse() * s2 | unit_diagnose_criterion_test | ^unit/diagnose/(StandardUncertainty|FitBounded)
 diagnose-inflation-call | src/vbi/diagnose/diagnose.cpp | StandardUncertainty(co.fit.jacobian, co.fit.residual, kept / std::max(1.0, co.n_eff)) | StandardUncertainty(co.fit.jacobian, co.fit.residual, 1.0) | unit_diagnose_diagnose_test | ^unit/diagnose/Diagnose\.ShippedDemonstration
 fit-residual-dof | src/vbi/diagnose/fit.cpp | 2 * HalfSumSq(r) / (n - np) | 2 * HalfSumSq(r) / n | unit_diagnose_criterion_test | ^unit/diagnose/(StandardUncertainty|FitBounded)

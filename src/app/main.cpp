@@ -31,17 +31,15 @@
 #include "vbi/core/overlay.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/diagnose/diagnose.hpp"
-#include "vbi/diagnose/ih35_diagnosis.hpp"
 #include "vbi/diagnose/synthetic.hpp"
-#include "vbi/observe/ih35_comparison.hpp"
 #include "vbi/observe/modes_output.hpp"
 #include "vbi/report/study_output.hpp"
 #include "vbi/study/experiment.hpp"
 #include "vbi/study/key_tables.hpp"
 #include "vbi/study/study.hpp"
+#include "vbi/studies/study_commands.hpp"
 #include "vbi/vehicle/vehicle_file.hpp"
-#include "impact_command.hpp"
-#include "option_checks.hpp"
+#include "vbi/commandline/option_checks.hpp"
 #include "profile_command.hpp"
 
 namespace fs = std::filesystem;
@@ -142,7 +140,7 @@ std::pair<fs::path, ModelOverlay> ExperimentAndOverlay(const std::string& file, 
 // The data an experiment compares with is read and checked before any run (vbi check, and
 // vbi run before it spends the runs): a corrupt data file is an input error of the model.
 void CheckComparisonData(const StudyModel& m) {
-  if (m.experiment.comparison.kind == "ih35") CheckIh35Data(m.experiment.comparison.data_dir);
+  for (const StudyUse& su : m.experiment.studies) su.study->Check(m, *su.settings);
 }
 
 int CmdRun(const fs::path& file, const ModelOverlay& overlay, std::string out_dir, bool force,
@@ -332,47 +330,7 @@ int CmdDiagnose(const fs::path& experiment, const ModelOverlay& overlay, const s
   return 0;
 }
 
-// vbi diagnose --measured-scales: the IH-35 scale readings (diagnose/ih35_diagnosis.hpp).
 using cli::SplitList;
-int CmdDiagnoseScales(const fs::path& experiment, const ModelOverlay& overlay, const std::string& measured,
-                      const std::string& fit, const std::string& validate, const std::string& classes,
-                      const std::string& speeds, std::string out_dir, bool force, const StudyOverrides& o,
-                      const std::vector<std::string>& only, const std::string& objective) {
-  auto roughness = [](const std::string& list, const char* opt) {
-    std::vector<int> v;
-    for (const auto& x : SplitList(list)) {
-      const char c = x.empty() ? '?' : x.back();
-      if (c < '1' || c > '4') throw InputError(fmt::format("{} {}: expected profiles R-1..R-4, e.g. R-2,R-3", opt, x));
-      v.push_back(c - '0');
-    }
-    return v;
-  };
-  Ih35DiagnoseOptions opt;
-  opt.observations = measured;
-  opt.fit_roughness = roughness(fit, "--fit");
-  opt.validate_roughness = roughness(validate, "--validate");
-  // Held-out data must be held out: a profile both fitted and validated on would score the fit
-  // on its own data (issue 16).
-  for (int r : opt.validate_roughness)
-    if (std::find(opt.fit_roughness.begin(), opt.fit_roughness.end(), r) != opt.fit_roughness.end())
-      throw InputError(fmt::format("--validate R-{}: the profile is also in --fit {}; held-out "
-                                   "profiles must not be fitted on (e.g. --fit R-1 --validate R-2,R-3,R-4)", r, fit));
-  opt.only_classes = SplitList(classes);
-  for (const auto& s : SplitList(speeds)) opt.only_speeds.push_back(std::stoi(s));  // checked: --speeds
-  opt.only_candidates = only;
-  opt.objective = objective;
-  opt.overrides = o;
-  if (out_dir.empty()) out_dir = (fs::path("out") / ("diagnose_" + experiment.stem().string())).string();
-  OutputDir out(out_dir, force);
-  const Ih35Diagnosis d = DiagnoseIh35(experiment, overlay, opt);
-  WriteIh35Diagnosis(d, out);
-  out.Commit();
-  fmt::print("effect: {}\n", d.effects.empty() ? "none" : fmt::format("{}", fmt::join(d.effects, " + ")));
-  fmt::print("NRMSE (fit cells) {:.4f} -> {:.4f}; {} evaluations, {} crossings, {:.1f} s; wrote {}\n",
-             d.baseline_nrmse, d.final_nrmse, d.evaluations, d.crossings, d.seconds,
-             (fs::path(out_dir) / "report.md").string());
-  return 0;
-}
 
 // vbi synthesize: a SYNTHETIC "measured" record of one run (diagnose/synthetic.hpp).
 int CmdSynthesize(const fs::path& experiment, const ModelOverlay& overlay, const std::string& run,
@@ -492,18 +450,6 @@ int main(int argc, char** argv) {
       ->check(cli::NonEmpty("--run N_30mph"));
   diagnose->add_option("--measured", measured, "measured CSV (FILE, or RUN=FILE); repeatable")->allow_extra_args(false)
       ->check(cli::NonEmpty("--measured data/N_30mph.csv"));
-  std::string measured_scales, fit_profiles = "R-1", validate_profiles = "R-2,R-3,R-4", scale_classes, scale_speeds;
-  diagnose->add_option("--measured-scales", measured_scales, "IH-35 scale readings (Appendix C observations.csv): diagnose the scale readings")->check(cli::ExistingFile());
-  const CLI::Validator roughness = cli::List(CLI::IsMember({"R-1", "R-2", "R-3", "R-4"}), "R-2,R-3");
-  diagnose->add_option("--fit", fit_profiles, "with --measured-scales: roughness profiles to fit on (default R-1)")->check(roughness);
-  diagnose->add_option("--validate", validate_profiles, "with --measured-scales: held-out profiles (default R-2,R-3,R-4)")->check(roughness);
-  diagnose->add_option("--classes", scale_classes, "with --measured-scales: only these vehicle classes (I,II,...)")
-      ->check(cli::List(cli::AnyText(), "I,II"));
-  diagnose->add_option("--speeds", scale_speeds, "with --measured-scales: only these speeds in mph (10,30,60)")
-      ->check(cli::List(cli::Integer(1, 200, "a speed in mph"), "10,30,60"));
-  std::string scale_objective = "means";
-  diagnose->add_option("--objective", scale_objective, "with --measured-scales: fit the scale x speed means (means, default) or every cell (cells)")
-      ->check(CLI::IsMember({"means", "cells"}));
   diagnose->add_option("--overlay", overlay_files, "apply an overlay file first")->allow_extra_args(false)->check(cli::ExistingFile());
   diagnose->add_option("--set", sets, "set a model value first, KEY=VALUE")->allow_extra_args(false);
   diagnose->add_option("--unset", unsets, "remove a model key if present, KEY (repeatable; before --set)")->allow_extra_args(false);
@@ -513,6 +459,9 @@ int main(int argc, char** argv) {
   diagnose->add_flag("--force", force, "overwrite an existing output folder");
   diagnose->add_option("--integrator", integrator, "override the integrator")->check(CLI::IsMember({"newmark", "cvode"}));
   diagnose->add_option("--dt", dt_text, "override the time step, with unit")->check(cli::QuantityOf(dim::kTime, true, "0.5 ms"));
+  // The studies' subcommands and diagnose options (studies/study_commands.hpp).
+  std::vector<std::unique_ptr<StudyCommands>> study_commands = MakeStudyCommands();
+  for (auto& c : study_commands) c->Add(app, *diagnose);
 
   SyntheticOptions so;
   std::string out_file, channel_text = "G1,G2,G3,S1,S2";
@@ -539,7 +488,6 @@ int main(int argc, char** argv) {
   synth->add_flag("--force", force, "overwrite the file");
 
   std::string profile_name;
-  CLI::App* impact = AddImpactCommand(app);  // its options: impact_command.cpp
   CLI::App* profile = app.add_subcommand("profile", "write and plot a road profile, its PSD against the ISO 8608 classes and its IRI");
   profile->add_option("file", file, "experiment file, or a measured-profile CSV")->required()->check(cli::ExistingFile());
   profile->add_option("--profile", profile_name, "profile name (the experiment's [[profile]] name)")
@@ -597,14 +545,14 @@ int main(int argc, char** argv) {
     }
     if (diagnose->parsed()) {
       const auto [experiment, overlay] = ExperimentAndOverlay(file, CommandLineOverlay(overlay_files, sets, unsets), overlay_files);
-      if (!measured_scales.empty())
-        return CmdDiagnoseScales(experiment, overlay, measured_scales, fit_profiles, validate_profiles,
-                                 scale_classes, scale_speeds, out_dir, force, o, candidates_only,
-                                 scale_objective);
+      const DiagnoseCommand args{experiment, overlay, out_dir, force, o, candidates_only};
+      for (auto& c : study_commands)  // a study's own diagnosis (its options given)
+        if (const auto rc = c->Diagnose(args)) return *rc;
       return CmdDiagnose(experiment, overlay, only_runs, measured, out_dir, force, o, candidates_only);
     }
     if (profile->parsed()) return CmdProfile(file, profile_name, out_dir, profile_force);
-    if (impact->parsed()) return CmdImpact();
+    for (auto& c : study_commands)  // a study's own subcommand
+      if (const auto rc = c->Run()) return *rc;
     if (synth->parsed()) {
       std::string cmd = "vbi";
       for (int i = 1; i < argc; ++i) cmd += std::string(" ") + (std::string(argv[i]).find(' ') != std::string::npos ? "\"" + std::string(argv[i]) + "\"" : argv[i]);

@@ -4,10 +4,10 @@
 #   - VBI_FUZZ=ON (clang): fuzz_<name> is a libFuzzer binary, and the test fuzz_<name> runs it
 #     for VBI_FUZZ_SECONDS, new inputs kept in <build>/fuzz/<name>/corpus, crashes written
 #     beside it (crash-<sha1>), the seed folder left untouched.
-# The option validators of the CLI (src/app/option_checks.cpp) are compiled in too: the
+# The option validators of the CLI (src/vbi/commandline/option_checks.cpp) are compiled in too: the
 # option_values target feeds them.
-add_library(vbi_fuzz_entries STATIC fuzz_entries.cpp ${CMAKE_SOURCE_DIR}/src/app/option_checks.cpp)
-target_link_libraries(vbi_fuzz_entries PUBLIC vbi_study)  # experiment; bridge, vehicle, compare, road below it
+add_library(vbi_fuzz_entries STATIC fuzz_entries.cpp )
+target_link_libraries(vbi_fuzz_entries PUBLIC vbi)  # every layer, with the studies registered (their experiment keys)
 target_include_directories(vbi_fuzz_entries PRIVATE ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(vbi_fuzz_entries SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_compile_options(vbi_fuzz_entries PRIVATE -Wall -Wextra)

@@ -26,7 +26,7 @@
 #include "vbi/road/profile_spec.hpp"
 #include "vbi/study/experiment.hpp"
 #include "vbi/vehicle/vehicle_file.hpp"
-#include "app/option_checks.hpp"
+#include "vbi/commandline/option_checks.hpp"
 
 namespace vbi::fuzz {
 namespace {
@@ -157,7 +157,7 @@ void ProfileCsv(std::string_view in) {
 }
 
 // A command-line option value through the validators every subcommand declares its options
-// with (src/app/option_checks.hpp): the first byte picks one, the rest is the value. A
+// with (src/vbi/commandline/option_checks.hpp): the first byte picks one, the rest is the value. A
 // validator returns "" or a message, never throws; a message is short whatever the value; an
 // accepted value is what the option's conversion then reads (decimal, in range, finite).
 void OptionValue(std::string_view in) {
@@ -226,7 +226,7 @@ const std::vector<Entry>& Entries() {
       {"csv", "generic CSV (ParseCsvTable, ParseNumericCsv)", CsvText},
       {"measured", "a measured time-history CSV (ParseMeasuredData)", Measured},
       {"profile_csv", "a measured-profile CSV (ReadProfileCsv)", ProfileCsv},
-      {"option_values", "a command-line option value (src/app/option_checks.hpp)", OptionValue},
+      {"option_values", "a command-line option value (src/vbi/commandline/option_checks.hpp)", OptionValue},
   };
   return entries;
 }

@@ -19,9 +19,7 @@
 #include "vbi/core/parallel.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
-#include "vbi/report/approach_bump.hpp"
 #include "vbi/report/response_output.hpp"
-#include "vbi/observe/ih35_comparison.hpp"
 #include "vbi/report/model_record.hpp"
 #include "vbi/report/study_plots.hpp"
 
@@ -175,41 +173,6 @@ void RunFinisher::operator()(RunOutcome& r) const {
   if (!keep_.count(r.spec.name)) r.history = TimeHistory{};
 }
 
-// The scale readings of the runs as predictions of the report's Appendix C cells. Runs name
-// their roughness by profile ("R1".."R4"); tyres are "<axle><side>" (e.g. "2L").
-std::vector<WheelLoadPrediction> Ih35Predictions(const StudyModel& m,
-                                                 const std::vector<RunOutcome>& runs) {
-  const ExperimentSpec& e = m.experiment;
-  std::vector<WheelLoadPrediction> out;
-  for (const auto& r : runs) {
-    const VehicleModel& v = m.VehicleOf(r.spec);
-    auto off = e.comparison.axle_offsets.find(v.vehicle_class());
-    if (off == e.comparison.axle_offsets.end())
-      throw InputError(fmt::format("{}: run {}: vehicle {} has class \"{}\", which [comparison] "
-                                   "axle_offsets does not list", e.file.string(), r.spec.name, v.name(),
-                                   v.vehicle_class()));
-    const std::string& p = r.spec.profile;
-    if (p.size() < 2 || p[0] != 'R' || !std::isdigit(static_cast<unsigned char>(p[1])))
-      throw InputError(fmt::format("{}: run {}: profile \"{}\" must be named R1..R4 for the "
-                                   "comparison", e.file.string(), r.spec.name, p));
-    for (const auto& s : r.scales) {
-      WheelLoadPrediction w;
-      w.vehicle_class = v.vehicle_class();
-      w.roughness = std::stoi(p.substr(1));
-      w.speed_mph = std::round(r.spec.speed / unit::kMph * 1000) / 1000;
-      w.axle = off->second + std::stoi(s.tyre);
-      w.side = s.tyre.substr(s.tyre.size() - 1);
-      w.scale = s.scale;
-      w.min_lbf = s.min_lbf;
-      w.max_lbf = s.max_lbf;
-      w.mean_lbf = s.mean_lbf;
-      w.static_lbf = s.static_lbf;
-      out.push_back(w);
-    }
-  }
-  return out;
-}
-
 double FindingValue(const StudyModel& m, const std::vector<RunOutcome>& runs, const FindingSpec& f) {
   if (f.metric == "first_frequency_hz")
     return m.bridge_frequencies_hz.empty() ? NAN : m.bridge_frequencies_hz.front();
@@ -337,25 +300,9 @@ void WriteStudy(const StudyModel& m, const std::vector<RunOutcome>& runs, Output
     }
   }
   // Wheel-load transducer readings.
-  if (!e.scales.empty()) {
-    std::ofstream os = out.Open("scales.csv");
-    const std::string fu = u.Suffix(OutQty::kForce);
-    os << fmt::format("run,profile,{0},scale,tyre,samples,mean_{1},min_{1},max_{1},static_{1},"
-                      "dynamic_component_pct\n", u.Column("speed", OutQty::kSpeed), fu);
-    auto force = [&](double lbf) { return Num(u.FromUs(OutQty::kForce, lbf)); };
-    for (const auto& r : runs)
-      for (const auto& s : r.scales)
-        os << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", r.spec.name, r.spec.profile,
-                          Num(u.FromSi(OutQty::kSpeed, r.spec.speed)), s.scale, s.tyre, s.samples,
-                          force(s.mean_lbf), force(s.min_lbf), force(s.max_lbf), force(s.static_lbf),
-                          Num(100.0 * (s.mean_lbf - s.static_lbf) / s.static_lbf));
-  }
-  // Comparison with measured wheel loads (its Markdown goes into the report below).
-  std::ostringstream comparison_md;
-  if (e.comparison.kind == "ih35") {
-    const Ih35Comparison cmp = CompareIh35(Ih35Predictions(m, runs), e.comparison.data_dir);
-    WriteIh35Comparison(cmp, out, comparison_md);
-  }
+  // The studies' files and report sections (study_plugin.hpp).
+  std::vector<StudyReport> study_reports;
+  for (const StudyUse& su : e.studies) study_reports.push_back(su.study->Write(m, *su.settings, runs, out));
   // What was run: the input files, the overlay, the effective model (model/).
   WriteModelRecord(m, out);
   // Profiles (for plots) and plots.
@@ -396,9 +343,8 @@ void WriteStudy(const StudyModel& m, const std::vector<RunOutcome>& runs, Output
     });
   }
 
-  // Girder responses (responses.csv, DAF vs speed) and the approach-bump answer.
-  const std::string responses_md = WriteResponseOutputs(m, runs, out, e.solver.write_plots) +
-                                   WriteApproachBumpOutputs(m, runs, out, e.solver.write_plots);
+  // Girder responses (responses.csv, DAF vs speed).
+  const std::string responses_md = WriteResponseOutputs(m, runs, out, e.solver.write_plots);
   // Report.
   std::ofstream md = out.Open("report.md");
   fmt::print(md, "# {} — vbi report\n\n", e.name);
@@ -416,10 +362,11 @@ void WriteStudy(const StudyModel& m, const std::vector<RunOutcome>& runs, Output
     for (double f : m.bridge_frequencies_hz) fr.push_back(fmt::format("{:.2f}", f));
     fmt::print(md, "- Bridge natural frequencies [Hz]: {}\n", Join(fr, ", "));
   } else {
-    fmt::print(md, "- No bridge: the vehicle runs on the road profile over {:.0f} {}; {} wheel-load "
-                   "scales (`scales.csv`).\n", u.FromSi(OutQty::kStation, e.route_length),
-               u.Symbol(OutQty::kStation), e.scales.size());
+    fmt::print(md, "- No bridge: the vehicle runs on the road profile over {:.0f} {}.\n",
+               u.FromSi(OutQty::kStation, e.route_length), u.Symbol(OutQty::kStation));
   }
+  for (const StudyReport& r : study_reports)
+    if (!r.model_line.empty()) fmt::print(md, "{}\n", r.model_line);
   const VehicleModel& v = *m.vehicle;
   double total = 0;
   for (const auto& t : v.tyres()) total += t.static_load;
@@ -477,6 +424,7 @@ void WriteStudy(const StudyModel& m, const std::vector<RunOutcome>& runs, Output
                u.FromSi(OutQty::kDisplacement, r.metrics.peak_axle_frame), da, r.summary.steps);
   fmt::print(md, "\nPer-gauge dynamic amplification and per-wheel impact factors: `summary.csv`.\n\n");
   fmt::print(md, "{}", responses_md);
+  for (const StudyReport& r : study_reports) fmt::print(md, "{}", r.section);
   if (e.solver.write_plots && e.report.plots != "none")
     fmt::print(md, "## Plots\n\n![peak force vs speed](plots/peak_force_vs_speed.svg)\n\n");
   const std::vector<std::string> shown_runs = ShownRuns(e, runs);
@@ -497,7 +445,6 @@ void WriteStudy(const StudyModel& m, const std::vector<RunOutcome>& runs, Output
                                  : "Plots of other runs: `[report] runs = [\"NAME\", \"N_*\"]` chooses the "
                                    "runs shown, `vbi run --plots all` draws every run.");
   WriteDecayTable(m, runs, shown, md);
-  if (!comparison_md.str().empty()) fmt::print(md, "\n{}\n", comparison_md.str());
   if (plot_note.valid())
     if (const std::string note = plot_note.get(); !note.empty())
       fmt::print(console, "plots skipped: {}\n", note);

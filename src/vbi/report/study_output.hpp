@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "vbi/core/output.hpp"
-#include "vbi/observe/ih35_comparison.hpp"
 #include "vbi/study/study.hpp"
 
 namespace vbi {
@@ -53,10 +52,4 @@ class RunFinisher {
 /// the regression answer file).
 std::vector<std::string> SummaryHeader(const StudyModel& m);
 std::vector<std::string> SummaryRow(const StudyModel& m, const RunOutcome& r);
-/// The scale readings of the runs as predictions of report 108-1F's Appendix C cells (the
-/// IH-35 comparison): runs name their roughness by profile ("R1".."R4"), tyres are
-/// "<axle><side>"; the class's first axle comes from [comparison] axle_offsets.
-std::vector<WheelLoadPrediction> Ih35Predictions(const StudyModel& m,
-                                                 const std::vector<RunOutcome>& runs);
-
 }  // namespace vbi

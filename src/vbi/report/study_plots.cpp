@@ -197,10 +197,11 @@ std::vector<Plot> RunPlots(const StudyModel& m, const RunOutcome& r, const fs::p
                        "set xrange [{:.6g}:{:.6g}]\nset format x ''\n", smin, smax);
       b << deck_marks;
       int arrow = 10;
-      for (const auto& s : m.experiment.scales) {
-        const double at = u.FromSi(OutQty::kStation, s.position + s.platform / 2);
-        b << fmt::format("set arrow {} from {},graph 0 to {},graph 1 nohead dt 3 lc 'gray40'\n", arrow++, at, at);
-      }
+      for (const StudyUse& su : m.experiment.studies)  // the studies' instruments (scales)
+        for (const double mark : su.study->RouteMarks(*su.settings)) {
+          const double at = u.FromSi(OutQty::kStation, mark);
+          b << fmt::format("set arrow {} from {},graph 0 to {},graph 1 nohead dt 3 lc 'gray40'\n", arrow++, at, at);
+        }
       b << "set size 1,0.36\nset origin 0,0.58\nset ylabel 'tyre force / static'\n";
       b << "plot " << Join(ratio, ", \\\n     ") << "\n";
       b << "set size 1,0.26\nset origin 0,0.32\nset ylabel " << Q("tyre force [" + force_unit + "]") << "\n";

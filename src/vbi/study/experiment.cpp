@@ -44,18 +44,6 @@ ExperimentSpec Read(const ConfigDocument& doc) {
     e.route_length = route.Quantity("length", dim::kLength, Check::kPositive);
   }
 
-  for (const auto& t : root.Tables("scale")) {
-    ScaleSpec sc;
-    sc.name = t.String("name");
-    sc.path = t.Choice("path", {"left", "right"});
-    sc.position = t.Quantity("position", dim::kLength);
-    sc.platform = t.QuantityOr("platform", dim::kLength, sc.platform, Check::kPositive);
-    sc.platform_frequency = t.QuantityOr("platform_frequency", dim::kFrequency, 0.0, Check::kNonNegative);
-    sc.platform_damping = t.QuantityOr("platform_damping", dim::kNone, 0.0, Check::kNonNegative);
-    for (const auto& o : e.scales)
-      if (o.name == sc.name) t.Error("name", "two scales with one name");
-    e.scales.push_back(sc);
-  }
   e.tyre_envelope = root.QuantityOr("tyre_envelope", dim::kLength, 0.0, Check::kNonNegative);
 
   if (auto st = root.OptionalTable("solver")) {
@@ -80,16 +68,6 @@ ExperimentSpec Read(const ConfigDocument& doc) {
     if (s.max_history_mb < 1) st->Error("max_history_mb", "must be >= 1 (MiB)");
   }
 
-  if (auto ct = root.OptionalTable("comparison")) {
-    e.comparison.kind = ct->Choice("kind", {"ih35"});
-    e.comparison.data_dir = ct->Path("data");
-    if (auto ot = ct->OptionalTable("axle_offsets"))
-      for (const std::string cls : {"I", "II", "III", "IV", "V"})
-        e.comparison.axle_offsets[cls] = static_cast<int>(ot->Integer(cls));
-    else
-      ct->Error("axle_offsets", "missing; expected a table { I = 0, II = 2, ... }");
-    if (e.scales.empty()) ct->Error("kind", "a comparison needs [[scale]] entries");
-  }
   if (auto ot = root.OptionalTable("output")) {
     e.solver.write_time_series = ot->BoolOr("time_series", true);
     e.solver.write_plots = ot->BoolOr("plots", true);
@@ -218,6 +196,9 @@ ExperimentSpec Read(const ConfigDocument& doc) {
       t.Error("min", "a finding needs min <= max (plain numbers in the metric's unit)");
     e.findings.push_back(f);
   }
+  // The studies' own keys (study_plugin.hpp), read after the generic ones.
+  for (const auto& s : Studies())
+    if (auto settings = s->Read(root, e)) e.studies.push_back({s.get(), std::move(settings)});
   return e;
 }
 

@@ -13,8 +13,8 @@
 #include "vbi/core/config.hpp"
 #include "vbi/core/output_units.hpp"
 #include "vbi/coupling/crossing.hpp"
-#include "vbi/observe/scale_readings.hpp"
 #include "vbi/road/profile_spec.hpp"
+#include "vbi/study/study_plugin.hpp"
 
 namespace vbi {
 
@@ -61,15 +61,6 @@ struct FindingSpec {
   double min = 0, max = 0;  ///< accepted range of the model value (in the metric's unit)
 };
 
-/// Comparison of the scale readings with the measured wheel loads of report 108-1F
-/// (Appendix C; `[comparison] kind = "ih35"`).
-struct ComparisonSpec {
-  std::string kind;                    ///< "ih35"; empty = none
-  std::filesystem::path data_dir;      ///< observations.csv etc.
-  /// First axle number of each vehicle class in the report's C tables (axles 1–17).
-  std::map<std::string, int> axle_offsets;
-};
-
 /// What the report shows ([report]).
 struct ReportSpec {
   /// Runs that get per-run plots (names or globs, `*` and `?`); empty: the runs the findings
@@ -80,7 +71,7 @@ struct ReportSpec {
 };
 
 /// What a [[sweep]] says beyond its runs (which are in ExperimentSpec::runs): the tyre
-/// stiffness law over speed, for tools that refit it (vbi diagnose --measured-scales).
+/// stiffness law over speed, for tools that refit it (a study's diagnosis).
 struct SweepSpec {
   std::vector<double> tyre_stiffness_speeds;   ///< [m/s]; empty: factor 1 at every speed
   std::vector<double> tyre_stiffness_factors;  ///< [-], one per speed
@@ -99,8 +90,9 @@ struct ExperimentSpec {
   std::vector<RunSpec> runs;
   std::vector<SweepSpec> sweeps;  ///< one per [[sweep]], in file order
   std::vector<FindingSpec> findings;
-  std::vector<ScaleSpec> scales;
-  ComparisonSpec comparison;
+  /// The studies this experiment uses (study_plugin.hpp), each with its settings: every
+  /// registered study whose Read found its keys, in registration order.
+  std::vector<StudyUse> studies;
   ReportSpec report;
   /// Unit system of the outputs: `[output] units`, else the file's (DetectUnitSystem).
   UnitSystem output_units = UnitSystem::kUS;

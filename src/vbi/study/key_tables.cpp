@@ -10,6 +10,7 @@
 #include "vbi/core/overlay_keys.hpp"
 #include "vbi/road/profile_keys.hpp"
 #include "vbi/study/experiment_keys.hpp"
+#include "vbi/study/study_plugin.hpp"
 #include "vbi/vehicle/vehicle_keys.hpp"
 
 namespace vbi {
@@ -19,6 +20,8 @@ std::vector<KeyTable> AllKeyTables() {
   for (auto* f : {&BridgeKeyTables, &VehicleKeyTables, &ExperimentKeyTables, &ProfileKeyTables,
                   &OverlayKeyTables, &MeasuredKeyTables})
     for (const KeyTable& t : (*f)()) out.push_back(t);
+  for (const auto& s : Studies())  // each study's experiment keys (study_plugin.hpp)
+    for (const KeyTable& t : s->KeyTables()) out.push_back(t);
   return out;
 }
 

@@ -418,7 +418,9 @@ RunOutcome Simulate(const StudyModel& m, const RunSpec& r, bool record, bool met
   if (record && metrics) {
     out.metrics = ComputeRunMetrics(c, out.history, m.gauge_influence.get());
     if (c.responses) out.responses = ComputeResponseMetrics(c, out.history);
-    out.scales = ReadScales(c, out.history, m.experiment.scales, m.experiment.tyre_envelope);
+    for (const StudyUse& su : m.experiment.studies)
+      if (auto seen = su.study->ObserveRun(m, *su.settings, c, out.history))
+        out.study_results[std::string(su.study->name())] = std::move(seen);
   }
   return out;
 }

@@ -69,7 +69,8 @@ struct RunOutcome {
   RunMetrics metrics;
   ResponseMetrics responses;  ///< per response and location: peaks, static crawl, DAF
   RunSummary summary;
-  std::vector<ScaleReading> scales;  ///< wheel-load transducer readings (experiments with scales)
+  /// What each study of the experiment observed in this run (Study::ObserveRun), by study name.
+  std::map<std::string, std::shared_ptr<const StudyRunResult>, std::less<>> study_results;
   double wall_seconds = 0;
   double history_end = 0;        ///< time of the history's last row [s] (kept if it is dropped)
   bool history_written = false;  ///< RunStudy's `finish` wrote the history out (and may have dropped it)

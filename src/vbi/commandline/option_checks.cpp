@@ -1,5 +1,5 @@
 // option_checks.cpp — validators of command-line option values (option_checks.hpp).
-#include "option_checks.hpp"
+#include "vbi/commandline/option_checks.hpp"
 
 #include <cerrno>
 #include <cmath>

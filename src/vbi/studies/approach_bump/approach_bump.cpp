@@ -1,5 +1,5 @@
 // approach_bump.cpp — bump tables, the largest tolerable bump height and contour plots.
-#include "vbi/report/approach_bump.hpp"
+#include "vbi/studies/approach_bump/approach_bump.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -190,5 +190,24 @@ std::string WriteApproachBumpOutputs(const StudyModel& m, const std::vector<RunO
   }
   return md;
 }
+
+namespace {
+struct NoSettings : StudySettings {};
+
+class ApproachBumpStudy final : public Study {
+ public:
+  std::string_view name() const override { return "approach_bump"; }
+  // (no keys of its own: the runs' profiles say whether an experiment is one)
+  std::shared_ptr<const StudySettings> Read(const ConfigTable&, const ExperimentSpec&) const override {
+    return std::make_shared<NoSettings>();
+  }
+  StudyReport Write(const StudyModel& m, const StudySettings&, const std::vector<RunOutcome>& runs,
+                    OutputDir& out) const override {
+    return {"", WriteApproachBumpOutputs(m, runs, out, m.experiment.solver.write_plots)};
+  }
+};
+}  // namespace
+
+std::unique_ptr<Study> MakeApproachBumpStudy() { return std::make_unique<ApproachBumpStudy>(); }
 
 }  // namespace vbi

@@ -10,7 +10,7 @@
 
 #include "vbi/bridge/bridge_spec.hpp"
 #include "vbi/core/units.hpp"
-#include "vbi/report/impact.hpp"
+#include "vbi/studies/impact/impact.hpp"
 
 namespace vbi {
 namespace {

@@ -1,5 +1,5 @@
 // impact.cpp — the impact Monte Carlo, its statistics, code values and outputs.
-#include "vbi/report/impact.hpp"
+#include "vbi/studies/impact/impact.hpp"
 
 #include <algorithm>
 #include <cmath>

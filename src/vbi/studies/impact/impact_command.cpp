@@ -1,5 +1,5 @@
 // impact_command.cpp — options, progress with ETA, output folder of `vbi impact`.
-#include "impact_command.hpp"
+#include "vbi/studies/impact/impact_command.hpp"
 
 #include <chrono>
 #include <iostream>
@@ -13,8 +13,8 @@
 #include "vbi/core/output.hpp"
 #include "vbi/core/output_units.hpp"
 #include "vbi/core/units.hpp"
-#include "vbi/report/impact.hpp"
-#include "option_checks.hpp"
+#include "vbi/studies/impact/impact.hpp"
+#include "vbi/commandline/option_checks.hpp"
 
 namespace vbi {
 namespace {
@@ -68,6 +68,7 @@ std::string AgainstTheOptions(std::string message, const std::string& generated)
 
 }  // namespace
 
+namespace {
 CLI::App* AddImpactCommand(CLI::App& app) {
   Args& a = A();
   CLI::App* c = app.add_subcommand(
@@ -160,5 +161,21 @@ int CmdImpact() {
              out, r.rows.size(), exceed);
   return 0;
 }
+
+
+class ImpactCommands final : public StudyCommands {
+ public:
+  void Add(CLI::App& app, CLI::App&) override { command_ = AddImpactCommand(app); }
+  std::optional<int> Run() override {
+    if (!command_ || !command_->parsed()) return std::nullopt;
+    return CmdImpact();
+  }
+
+ private:
+  CLI::App* command_ = nullptr;
+};
+}  // namespace
+
+std::unique_ptr<StudyCommands> MakeImpactCommands() { return std::make_unique<ImpactCommands>(); }
 
 }  // namespace vbi

@@ -1,6 +1,6 @@
 // ih35_comparison.cpp — reading the IH-35 measurements (Appendix C of report 108-1F), the
 // Table 10/11 statistic, the dynamic-component means and distributions, and their output.
-#include "vbi/observe/ih35_comparison.hpp"
+#include "vbi/studies/ih35/ih35_comparison.hpp"
 
 #include <algorithm>
 #include <cmath>

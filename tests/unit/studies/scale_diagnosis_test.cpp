@@ -2,7 +2,7 @@
 // reading the Appendix C samples, the bias/scatter arithmetic of the localisation, and a reduced
 // IH-35 diagnosis (one class, one speed): fitted on R-1 only, the named model must beat the
 // nominal one on the held-out roughness conditions R-2..R-4.
-#include "vbi/diagnose/ih35_diagnosis.hpp"
+#include "vbi/studies/ih35/ih35_diagnosis.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

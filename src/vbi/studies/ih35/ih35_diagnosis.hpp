@@ -43,7 +43,7 @@
 #include "vbi/diagnose/candidates.hpp"
 #include "vbi/diagnose/criterion.hpp"
 #include "vbi/diagnose/fit.hpp"
-#include "vbi/observe/ih35_comparison.hpp"
+#include "vbi/studies/ih35/ih35_comparison.hpp"
 #include "vbi/study/study.hpp"
 
 namespace vbi {

@@ -1,4 +1,4 @@
-#include "vbi/observe/scale_readings.hpp"
+#include "vbi/studies/ih35/scale_readings.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // the platform average of a rigid platform, and a dynamic platform (platform_frequency) against
 // the closed form of an undamped second-order stage driven by a ramp (the tyre's contact rolling
 // onto the platform) and then a constant force.
-#include "vbi/observe/scale_readings.hpp"
+#include "vbi/studies/ih35/scale_readings.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // ih35_comparison_test.cpp — the IH-35 comparison (report 108-1F ch. 7, Tables 10/11) on the
 // real measurements of experiments/data/i35: cell counts, a bracketing prediction set, ranges
 // shifted by known amounts, hand-computed cells, reader errors and the written files.
-#include "vbi/observe/ih35_comparison.hpp"
+#include "vbi/studies/ih35/ih35_comparison.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// approach_bump.hpp — the approach-bump answer of an experiment whose profiles are bumps at
+// approach_bump.hpp — the approach-bump study (a plug-in, study/study_plugin.hpp): the answer of an experiment whose profiles are bumps at
 // the abutment: every profile the runs use is level (no feature: height 0) or ONE step or
 // ramp feature on both paths (a settled approach: the deck stands h above the road; a
 // settled approach slab: a ramp of height h over the slab length L, slope change h/L = 1/N).
@@ -20,6 +20,7 @@
 
 #include "vbi/core/output.hpp"
 #include "vbi/study/study.hpp"
+#include "vbi/study/study_plugin.hpp"
 
 namespace vbi {
 
@@ -28,5 +29,8 @@ bool IsApproachBumpStudy(const StudyModel& m);
 /// Writes the files above when IsApproachBumpStudy; returns the report's Markdown ("" if not).
 std::string WriteApproachBumpOutputs(const StudyModel& m, const std::vector<RunOutcome>& runs,
                                      OutputDir& out, bool plots);
+
+/// The study (study/study_plugin.hpp): in every experiment, writing when IsApproachBumpStudy.
+std::unique_ptr<Study> MakeApproachBumpStudy();
 
 }  // namespace vbi

@@ -1,5 +1,5 @@
 // ih35_diagnosis.cpp — the diagnosis on the IH-35 scale readings (ih35_diagnosis.hpp).
-#include "vbi/diagnose/ih35_diagnosis.hpp"
+#include "vbi/studies/ih35/ih35_diagnosis.hpp"
 
 #include <algorithm>
 #include <array>
@@ -20,7 +20,7 @@
 #include "vbi/core/error.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
-#include "vbi/report/study_output.hpp"
+#include "vbi/studies/ih35/ih35_study.hpp"
 #include "vbi/road/profile_spec.hpp"
 
 namespace vbi {
@@ -139,7 +139,10 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
   c.push_back({"none", "the model as it is", {}, [](const std::vector<double>&) { return ModelOverlay{}; }});
   std::vector<std::size_t> nfeat;
   for (const auto& p : m.experiment.profiles) nfeat.push_back(p.features.size());
-  const auto scales = m.experiment.scales;
+  const Ih35Settings* st = Ih35SettingsOf(m.experiment);
+  if (!st) throw InputError(fmt::format("{}: vbi diagnose --measured-scales needs the experiment's [[scale]] tables",
+                                        m.experiment.file.string()));
+  const auto scales = st->scales;
 
   // A patch or settlement of one shape at every scale, on the pavement (every profile).
   c.push_back({"scale_frame_patch",
