@@ -7,7 +7,7 @@
 // kept as metadata (text after the `#`, trimmed); `#` lines after the header are comments and
 // are skipped. Every field is trimmed of spaces and tabs.
 //
-// Two levels: ReadCsvTable keeps the fields as text (the IH-35 observation files mix numbers
+// Two levels: ReadCsvTable keeps the fields as text (some observation files mix numbers
 // and class names); ReadNumericCsv also parses every field as a finite number (time
 // histories, measured profiles).
 #pragma once

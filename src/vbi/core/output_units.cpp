@@ -131,12 +131,6 @@ double OutputUnits::ToSi(OutQty q, double value) const {
   return value * (system_ == UnitSystem::kSI ? u.si_si : u.us_si);
 }
 
-double OutputUnits::FromUs(OutQty q, double us) const {
-  if (system_ == UnitSystem::kUS) return us;
-  const QtyUnits& u = Of(q);
-  return us * u.us_si / u.si_si;
-}
-
 std::string OutputUnits::Symbol(OutQty q) const {
   return system_ == UnitSystem::kSI ? Of(q).si_symbol : Of(q).us_symbol;
 }
@@ -152,32 +146,6 @@ std::string OutputUnits::Expr(OutQty q) const {
 std::string OutputUnits::Column(std::string_view stem, OutQty q) const {
   if (q == OutQty::kNone) return std::string(stem);
   return std::string(stem) + "_" + Suffix(q);
-}
-
-ColumnConversion OutputUnits::ConvertColumn(std::string_view us_column) const {
-  ColumnConversion c{std::string(us_column), 1.0};
-  if (system_ == UnitSystem::kUS) return c;
-  // The longest US suffix that ends the name after an underscore ("lbf_s_in" before "in").
-  const QtyUnits* best = nullptr;
-  for (const QtyUnits& u : Units()) {
-    if (u.q == OutQty::kNone || u.q == OutQty::kTime) continue;  // the same in both systems
-    const std::string tail = std::string("_") + u.us_suffix;
-    if (us_column.size() > tail.size() && us_column.ends_with(tail) &&
-        (!best || std::string_view(u.us_suffix).size() > std::string_view(best->us_suffix).size()))
-      best = &u;
-  }
-  if (!best) return c;
-  const std::size_t stem = us_column.size() - std::string_view(best->us_suffix).size();
-  c.name = std::string(us_column.substr(0, stem)) + best->si_suffix;
-  c.factor = best->us_si / best->si_si;
-  return c;
-}
-
-std::vector<ColumnConversion> OutputUnits::ConvertColumns(const std::vector<std::string>& us_columns) const {
-  std::vector<ColumnConversion> out;
-  out.reserve(us_columns.size());
-  for (const auto& c : us_columns) out.push_back(ConvertColumn(c));
-  return out;
 }
 
 }  // namespace vbi

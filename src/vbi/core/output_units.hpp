@@ -22,8 +22,7 @@
 // `W1R_force_kN`, `G1_moment_kipft` ↔ `G1_moment_kNm`, `G1_accel_g` ↔ `G1_accel_m_s2`,
 // `front_station_ft` ↔ `front_station_m`, `speed_mph` ↔ `speed_kmh`. Time histories and
 // metrics are SI inside (coupling/time_history.hpp: each channel has a name stem and an
-// OutQty); writers name and convert them with `Column` / `FromSi`. `ConvertColumn` /
-// `FromUs` convert tables that are still built with US names (the IH-35 study's).
+// OutQty); writers name and convert them with `Column` / `FromSi`.
 #pragma once
 
 #include <optional>
@@ -60,11 +59,6 @@ enum class OutQty {
   kDamping, kMass, kInertia, kTime, kNone
 };
 
-/// A column name in the output system and the factor from its US value.
-struct ColumnConversion {
-  std::string name;
-  double factor = 1;  ///< output value = US value * factor (exactly 1 in US)
-};
 
 /// The units outputs are written in.
 class OutputUnits {
@@ -77,8 +71,6 @@ class OutputUnits {
   double FromSi(OutQty q, double si) const;
   /// A value in the output unit of `q` in SI.
   double ToSi(OutQty q, double value) const;
-  /// A value in the US unit of `q` in the output unit (the same number in US).
-  double FromUs(OutQty q, double us) const;
   /// Unit for text, tables and axis labels: "in" | "mm", "kip·ft" | "kN·m", "km/h".
   std::string Symbol(OutQty q) const;
   /// Unit as an expression of the units grammar, for CSV unit fields: "kip*ft" | "kN*m"
@@ -88,11 +80,6 @@ class OutputUnits {
   std::string Suffix(OutQty q) const;
   /// `stem` + "_" + Suffix(q); `stem` alone for kNone.
   std::string Column(std::string_view stem, OutQty q) const;
-  /// A column named with a US suffix (`G1_defl_in`) in this system, with its factor; a column
-  /// without a unit suffix (`t_s`, `run`, `S1R_slip`) is unchanged.
-  ColumnConversion ConvertColumn(std::string_view us_column) const;
-  /// ConvertColumn over a header.
-  std::vector<ColumnConversion> ConvertColumns(const std::vector<std::string>& us_columns) const;
 
  private:
   UnitSystem system_;

@@ -34,7 +34,7 @@ constexpr KeyDoc kBeforeAxleCorner[] = {
     {"kind", "string", "required", "`\"vehicle\"`"},
     {"name", "string", "required", "the vehicle's name in outputs"},
     {"description", "string", "\"\"", "free text"},
-    {"class", "string", "\"\"", "the report's vehicle class (`\"I\"`..`\"V\"`); used by the IH-35 comparison (`[comparison] axle_offsets`)"},
+    {"class", "string", "\"\"", "a class label (report 108-1F: `\"I\"`..`\"V\"`), for the studies that group vehicles by class"},
     {"body", "tables", "required", "rigid sprung bodies (tractor, trailer)"},
     {"body[].name", "string", "required", "body name (axles and hitches name it)"},
     {"body[].dofs", "array of strings", "required", "degrees of freedom, starting with `\"bounce\"`: `[\"bounce\", \"roll\", \"pitch\"]`"},

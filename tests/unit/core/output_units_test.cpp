@@ -43,42 +43,39 @@ TEST(OutputUnits, AFileIsInTheSystemOfItsSpeedsThenOfItsLengths) {
 
 TEST(OutputUnits, ColumnsInSiUnitsWithTheirFactors) {
   const OutputUnits si(UnitSystem::kSI);
+  const OutputUnits us(UnitSystem::kUS);
   struct Case {
+    const char* stem;
+    OutQty q;
     const char *us, *si;
-    double factor;
+    double one_us;  ///< one US output unit in SI
+    double factor;  ///< one US output unit in the SI output unit
   };
   const Case cases[] = {
-      {"front_station_ft", "front_station_m", kFt},
-      {"G1_defl_in", "G1_defl_mm", kIn * 1e3},
-      {"W1R_force_lbf", "W1R_force_kN", kLbf * 1e-3},
-      {"G1_shear_kip", "G1_shear_kN", kLbf},
-      {"G1_moment_kipft", "G1_moment_kNm", kLbf * kFt},
-      {"speed_mph", "speed_kmh", kMph * 3.6},
-      {"G1_accel_g", "G1_accel_m_s2", 9.80665},
-      {"t_s", "t_s", 1.0},
-      {"S1R_slip", "S1R_slip", 1.0},
-      {"peak_gauge", "peak_gauge", 1.0},
-      {"G1_dynamic_amplification", "G1_dynamic_amplification", 1.0},
+      {"front_station", OutQty::kStation, "front_station_ft", "front_station_m", kFt, kFt},
+      {"G1_defl", OutQty::kDisplacement, "G1_defl_in", "G1_defl_mm", kIn, kIn * 1e3},
+      {"W1R_force", OutQty::kForce, "W1R_force_lbf", "W1R_force_kN", kLbf, kLbf * 1e-3},
+      {"G1_shear", OutQty::kLargeForce, "G1_shear_kip", "G1_shear_kN", 1e3 * kLbf, kLbf},
+      {"G1_moment", OutQty::kMoment, "G1_moment_kipft", "G1_moment_kNm", 1e3 * kLbf * kFt, kLbf * kFt},
+      {"speed", OutQty::kSpeed, "speed_mph", "speed_kmh", kMph, kMph * 3.6},
+      {"G1_accel", OutQty::kAcceleration, "G1_accel_g", "G1_accel_m_s2", 9.80665, 9.80665},
+      {"t", OutQty::kTime, "t_s", "t_s", 1.0, 1.0},
+      {"S1R_slip", OutQty::kNone, "S1R_slip", "S1R_slip", 1.0, 1.0},
   };
   for (const Case& c : cases) {
-    const ColumnConversion cc = si.ConvertColumn(c.us);
-    EXPECT_EQ(cc.name, c.si) << c.us;
-    EXPECT_NEAR(cc.factor, c.factor, kConv * c.factor) << c.us;
+    EXPECT_EQ(si.Column(c.stem, c.q), c.si) << c.us;
+    EXPECT_EQ(us.Column(c.stem, c.q), c.us) << c.us;
+    EXPECT_NEAR(si.FromSi(c.q, c.one_us), c.factor, kConv * c.factor) << c.us;
+    EXPECT_NEAR(us.FromSi(c.q, c.one_us), 1.0, kConv) << c.us;
   }
   EXPECT_EQ(si.Column("peak_deflection", OutQty::kDisplacement), "peak_deflection_mm");
   EXPECT_EQ(si.Symbol(OutQty::kMoment), "kN·m");
   EXPECT_NEAR(si.FromSi(OutQty::kSpeed, 60 / 3.6), 60, kConv * 60);
-  EXPECT_NEAR(si.FromUs(OutQty::kDisplacement, 1.0), 25.4, kConv * 25.4);
   EXPECT_NEAR(si.ToSi(OutQty::kDisplacement, 25.4), kIn, kConv);
 }
 
 TEST(OutputUnits, UsOutputsPassThroughUnchanged) {
   const OutputUnits us(UnitSystem::kUS);
-  for (const char* c : {"front_station_ft", "G1_defl_in", "W1R_force_lbf", "G1_moment_kipft", "G1_accel_g"}) {
-    EXPECT_EQ(us.ConvertColumn(c).name, c);
-    EXPECT_EQ(us.ConvertColumn(c).factor, 1.0);  // exactly: the same bytes as before
-  }
-  EXPECT_EQ(us.FromUs(OutQty::kForce, 6360.123), 6360.123);
   EXPECT_EQ(us.FromSi(OutQty::kStation, 30.48), 30.48 / kFt);
   EXPECT_EQ(us.Column("speed", OutQty::kSpeed), "speed_mph");
   EXPECT_EQ(ParseUnitSystem("si"), UnitSystem::kSI);

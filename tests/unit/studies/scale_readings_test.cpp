@@ -1,4 +1,4 @@
-// scale_readings_test.cpp — what a wheel-load transducer reports (observe/scale_readings.hpp):
+// scale_readings_test.cpp — what a wheel-load transducer reports (studies/ih35/scale_readings.hpp):
 // the platform average of a rigid platform, and a dynamic platform (platform_frequency) against
 // the closed form of an undamped second-order stage driven by a ramp (the tyre's contact rolling
 // onto the platform) and then a constant force.
@@ -14,7 +14,7 @@
 namespace vbi {
 namespace {
 
-constexpr double kF = 1000;         // constant tyre force [lbf]
+constexpr double kF = 1000 * unit::kPoundForce;  // constant tyre force [N] (1000 lbf)
 constexpr double kV = 26.8224;      // 60 mph [m/s]
 constexpr double kA = 8 * 0.0254;   // contact length [m]
 constexpr double kP = 10.0;         // platform leading edge [m]
@@ -25,14 +25,14 @@ struct OneTyre {
   TimeHistory h;
   Crossing c;
   explicit OneTyre(double dt)
-      : v("one tyre", {[] { RigidBody b; b.name = "body"; b.mass = kF * unit::kPoundForce / 9.80665; b.dofs = {BodyDof::kBounce}; return b; }()},
+      : v("one tyre", {[] { RigidBody b; b.name = "body"; b.mass = kF / 9.80665; b.dofs = {BodyDof::kBounce}; return b; }()},
           {}, {[] { Tyre t; t.name = "1L"; t.path = "left"; t.point = {0, 0, 0.5}; t.stiffness = 1e6;
-                    t.static_load = kF * unit::kPoundForce; return t; }()}) {
+                    t.static_load = kF; return t; }()}) {
     h.layout.time = h.Add("t", OutQty::kTime);
     h.layout.front_station = h.Add("front_station", OutQty::kStation);
     h.layout.tyre_force = {h.Add("W1L_force", OutQty::kForce)};
     for (double t = 0; t < 0.2; t += dt)
-      h.data.insert(h.data.end(), {t, kP - 1 + kV * t, kF * unit::kPoundForce});
+      h.data.insert(h.data.end(), {t, kP - 1 + kV * t, kF});
     c.vehicle = &v;
   }
 };
@@ -41,8 +41,8 @@ TEST(ScaleReadings, RigidPlatformReadsTheTyreForce) {
   OneTyre o(1e-4);
   const auto r = ReadScales(o.c, o.h, {{"1L", "left", kP}}, kA);
   ASSERT_EQ(r.size(), 1u);
-  EXPECT_NEAR(r[0].mean_lbf, kF, 1e-9);
-  EXPECT_NEAR(r[0].min_lbf, kF, 1e-9);
+  EXPECT_NEAR(r[0].mean, kF, 1e-9);
+  EXPECT_NEAR(r[0].min, kF, 1e-9);
   EXPECT_GT(r[0].samples, 50);  // 10 in at 60 mph = 9.5 ms
 }
 
@@ -60,14 +60,14 @@ TEST(ScaleReadings, DynamicPlatformMatchesTheClosedForm) {
     const double w = 2 * std::numbers::pi * f;
     const double mean = kF * (1 - (std::cos(w * tau) - std::cos(w * (tau + T)) - 1 + std::cos(w * T)) /
                                       (w * w * tau * T));
-    EXPECT_NEAR(r[0].mean_lbf, mean, 1e-3 * kF) << f << " Hz";
+    EXPECT_NEAR(r[0].mean, mean, 1e-3 * kF) << f << " Hz";
   }
   // A stiff, damped platform reads the tyre force.
   OneTyre o(1e-5);
   ScaleSpec s{"1L", "left", kP};
   s.platform_frequency = 5000;
   s.platform_damping = 0.7;
-  EXPECT_NEAR(ReadScales(o.c, o.h, {s}, kA)[0].mean_lbf, kF, 0.01 * kF);
+  EXPECT_NEAR(ReadScales(o.c, o.h, {s}, kA)[0].mean, kF, 0.01 * kF);
 }
 
 }  // namespace

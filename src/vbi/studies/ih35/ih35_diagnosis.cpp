@@ -30,10 +30,16 @@ namespace {
 constexpr double kIn = 0.0254;
 const std::vector<std::string> kLeft{"1L", "2L", "4L", "5L", "6L", "7L"};
 const std::vector<std::string> kRight{"1R", "3R", "4R"};
-// DYMOL's Table 10 "within 10 %" and the measured mean dynamic components (all cells) at
-// 10 / 30 / 60 mph (docs/ih35.md; the report's text and Appendix C).
+// The report's test speeds [mph] (Appendix C: every class at 10, 30 and 60 mph).
 const int kSpeeds[3] = {10, 30, 60};
-const double kDymolWithin10[3] = {92, 82, 53};
+
+// DYMOL's Table 10 "within 10 %" over all classes (I-V) at `speed`, from the report's table as
+// the comparison read it (summary_table10_11_model_vs_observed.csv: 92 / 82 / 53 %).
+double DymolWithin10(const Ih35Comparison& c, int speed) {
+  for (const Ih35ReportRow& r : c.report_table10)
+    if (r.speed_mph == speed && r.vehicle_class == "I-V") return r.pct_within_10;
+  return NAN;
+}
 
 bool SplitCsvLine(const std::string& line, std::vector<std::string>& out) {
   out.clear();
@@ -157,16 +163,18 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
   // The report's own explanation (ch. 11): "the wheel load transducers were standing slightly
   // above the surrounding pavement by perhaps 1/8 to 1/4 inch in the wheel paths" — the flexible
   // pavement rutted ~1/4 in around the rigid, grouted frames. One height h for every transducer;
-  // the geometry is not fitted: the Model 880's top is 22 in along travel (ch. 5: 22 x 54 in in
-  // plan), centred on its 18-in effective platform.
+  // the geometry is not fitted: the transducer's top along travel, centred on its platform
+  // ([comparison] transducer_top; the Model 880's is 22 in, ch. 5: 22 x 54 in in plan).
   {
-    const double frame = 22 * kIn;
+    const double top = st->comparison.transducer_top;
     CandidateEffect e{"transducer_proud",
-                      "every transducer's 22-in top (ch. 5) standing h above the rutted pavement around it "
-                      "(ch. 11: 'perhaps 1/8 to 1/4 inch'), both paths, every profile",
+                      fmt::format("every transducer's {:.0f}-in top ([comparison] transducer_top) standing h above "
+                                  "the rutted pavement around it (ch. 11: 'perhaps 1/8 to 1/4 inch'), both paths, "
+                                  "every profile", (top > 0 ? top : scales.front().platform) / kIn),
                       {{"height", "in", 1 / kIn, -0.25 * kIn, 0.5 * kIn, 0.125 * kIn}},
                       [=](const std::vector<double>& x) {
                         return ScaleBoards(nfeat, scales, origin, [&](std::size_t k) {
+                          const double frame = top > 0 ? top : scales[k].platform;
                           return std::array{-0.5 * (frame - scales[k].platform), frame, x[0]};
                         });
                       }};
@@ -1031,7 +1039,7 @@ void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
                        "\"mean_dynamic_measured\": {}, \"mean_dynamic_nominal\": {}, \"mean_dynamic_fitted\": {}, "
                        "\"rms_nominal\": {}, \"rms_fitted\": {}}}",
                        si ? "," : "", s, JsonNumber(Within10(d.nominal_validation, s)), JsonNumber(Within10(d.fitted_validation, s)),
-                       JsonNumber(kDymolWithin10[si]), JsonNumber(obs_n), JsonNumber(pred_n), JsonNumber(pred_f),
+                       JsonNumber(DymolWithin10(d.nominal_validation, s)), JsonNumber(obs_n), JsonNumber(pred_n), JsonNumber(pred_f),
                        JsonNumber(ScaleRms(d.observed, d.nominal, o.validate_roughness, s)),
                        JsonNumber(ScaleRms(d.observed, d.fitted, o.validate_roughness, s)));
       (void)obs_f;
@@ -1157,7 +1165,7 @@ void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
       (void)ob2;
       if (!std::isfinite(ob)) continue;
       fmt::print(md, "| {} | {} mph | {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} |\n", which, s, Pct(Within10(*cn, s)),
-                 Pct(Within10(*cf, s)), which == std::string("validation") ? Pct(kDymolWithin10[si]) : "(all R)",
+                 Pct(Within10(*cf, s)), which == std::string("validation") ? Pct(DymolWithin10(*cn, s)) : "(all R)",
                  Pct1(ob), Pct1(pn), Pct1(pf), ScaleRms(d.observed, d.nominal, rough, s),
                  ScaleRms(d.observed, d.fitted, rough, s));
     }

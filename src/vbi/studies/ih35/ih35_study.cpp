@@ -34,6 +34,7 @@ constexpr KeyDoc kKeys[] = {
     {"comparison.axle_offsets.III", "integer", "required", "class III"},
     {"comparison.axle_offsets.IV", "integer", "required", "class IV"},
     {"comparison.axle_offsets.V", "integer", "required", "class V"},
+    {"comparison.transducer_top", "length", "the platform length", "length of a transducer's top along travel, centred on its platform (the `transducer_proud` candidate of `vbi diagnose --measured-scales` raises it)"},
 };
 
 std::string Num(double v) {
@@ -74,6 +75,7 @@ class Ih35Study final : public Study {
           s->comparison.axle_offsets[cls] = static_cast<int>(ot->Integer(cls));
       else
         ct->Error("axle_offsets", "missing; expected a table { I = 0, II = 2, ... }");
+      s->comparison.transducer_top = ct->QuantityOr("transducer_top", dim::kLength, 0.0, Check::kNonNegative);
       if (s->scales.empty()) ct->Error("kind", "a comparison needs [[scale]] entries");
     }
     if (s->scales.empty() && s->comparison.kind.empty()) return nullptr;
@@ -109,19 +111,21 @@ class Ih35Study final : public Study {
       const std::string fu = u.Suffix(OutQty::kForce);
       os << fmt::format("run,profile,{0},scale,tyre,samples,mean_{1},min_{1},max_{1},static_{1},"
                         "dynamic_component_pct\n", u.Column("speed", OutQty::kSpeed), fu);
-      auto force = [&](double lbf) { return Num(u.FromUs(OutQty::kForce, lbf)); };
+      auto force = [&](double n) { return Num(u.FromSi(OutQty::kForce, n)); };
       for (const auto& r : runs)
         for (const auto& x : ScaleReadingsOf(r))
           os << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", r.spec.name, r.spec.profile,
                             Num(u.FromSi(OutQty::kSpeed, r.spec.speed)), x.scale, x.tyre, x.samples,
-                            force(x.mean_lbf), force(x.min_lbf), force(x.max_lbf), force(x.static_lbf),
-                            Num(100.0 * (x.mean_lbf - x.static_lbf) / x.static_lbf));
+                            force(x.mean), force(x.min), force(x.max), force(x.static_load),
+                            Num(100.0 * (x.mean - x.static_load) / x.static_load));
       rep.model_line = fmt::format("- {} wheel-load scales (`scales.csv`).", s.scales.size());
     }
     if (s.comparison.kind == "ih35") {
       std::ostringstream md;
+      md << "\n";
       WriteIh35Comparison(CompareIh35(Ih35Predictions(m, runs), s.comparison.data_dir), out, md);
-      rep.section = "\n" + md.str() + "\n";
+      md << "\n";
+      rep.section = md.str();
     }
     return rep;
   }
@@ -171,10 +175,11 @@ std::vector<WheelLoadPrediction> Ih35Predictions(const StudyModel& m,
       w.axle = off->second + std::stoi(s.tyre);
       w.side = s.tyre.substr(s.tyre.size() - 1);
       w.scale = s.scale;
-      w.min_lbf = s.min_lbf;
-      w.max_lbf = s.max_lbf;
-      w.mean_lbf = s.mean_lbf;
-      w.static_lbf = s.static_lbf;
+      // (the report's tables are in lb: the comparison's own unit)
+      w.min_lbf = s.min / unit::kPoundForce;
+      w.max_lbf = s.max / unit::kPoundForce;
+      w.mean_lbf = s.mean / unit::kPoundForce;
+      w.static_lbf = s.static_load / unit::kPoundForce;
       out.push_back(w);
     }
   }

@@ -28,6 +28,9 @@ struct ComparisonSpec {
   std::filesystem::path data_dir;  ///< observations.csv etc.
   /// First axle number of each vehicle class in the report's C tables (axles 1–17).
   std::map<std::string, int> axle_offsets;
+  /// Length of a transducer's top along travel, centred on its platform [m] (0: the platform
+  /// length); the transducer_proud candidate raises it.
+  double transducer_top = 0;
 };
 
 /// What an experiment says of the study.

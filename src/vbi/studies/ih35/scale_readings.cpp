@@ -30,9 +30,9 @@ std::vector<ScaleReading> ReadScales(const Crossing& c, const TimeHistory& h,
       ScaleReading r;
       r.scale = sc.name;
       r.tyre = tyres[i].name;
-      r.static_lbf = tyres[i].static_load / unit::kPoundForce;
-      r.min_lbf = INFINITY;
-      r.max_lbf = -INFINITY;
+      r.static_load = tyres[i].static_load;
+      r.min = INFINITY;
+      r.max = -INFINITY;
       double sum = 0;
       // A dynamic platform: its reading from rest when the contact reaches the platform.
       std::optional<GaugeInstrument> cell;
@@ -46,7 +46,7 @@ std::vector<ScaleReading> ReadScales(const Crossing& c, const TimeHistory& h,
       double t_prev = 0;
       for (int row = 0; row < h.nrows(); ++row) {
         const double s = h.at(row, cf) - tyres[i].point.x;
-        double p = h.at(row, col) / unit::kPoundForce;  // (the readings are in lbf)
+        double p = h.at(row, col);
         if (cell) {
           // Share of the contact length [s − a/2, s + a/2] on the platform.
           const double share = a > 0 ? std::clamp((std::min(s + a / 2, sc.position + sc.platform) -
@@ -66,15 +66,15 @@ std::vector<ScaleReading> ReadScales(const Crossing& c, const TimeHistory& h,
         }
         if (s < lo || s > hi) continue;
         sum += p;
-        r.min_lbf = std::min(r.min_lbf, p);
-        r.max_lbf = std::max(r.max_lbf, p);
+        r.min = std::min(r.min, p);
+        r.max = std::max(r.max, p);
         ++r.samples;
       }
       if (r.samples == 0)
         throw InputError(fmt::format("scale {}: no recorded sample of tyre {} fully on the platform "
                                      "(window {:.1f} in): record more often (solver.output_every)",
                                      sc.name, tyres[i].name, (hi - lo) / unit::kInch));
-      r.mean_lbf = sum / r.samples;
+      r.mean = sum / r.samples;
       out.push_back(r);
     }
   }

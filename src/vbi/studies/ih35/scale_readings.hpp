@@ -30,10 +30,10 @@ struct ScaleSpec {
 struct ScaleReading {
   std::string scale, tyre;
   int samples = 0;       ///< recorded times with the tyre fully on the platform
-  double mean_lbf = 0;   ///< what the transducer reports [lbf]
-  double min_lbf = 0;    ///< predicted range over the platform [lbf]
-  double max_lbf = 0;
-  double static_lbf = 0; ///< the tyre's static load [lbf]
+  double mean = 0;         ///< what the transducer reports [N]
+  double min = 0;          ///< predicted range over the platform [N]
+  double max = 0;
+  double static_load = 0;  ///< the tyre's static load [N]
 };
 
 /// Readings of every scale for every tyre of its wheel path, from a recorded history (with the
