@@ -1,4 +1,4 @@
-// scale_diagnosis_test.cpp — `vbi diagnose --measured-scales` (diagnose/ih35_diagnosis.hpp):
+// scale_diagnosis_test.cpp — `vbi diagnose --measured-scales` (studies/ih35/ih35_diagnosis.hpp):
 // reading the Appendix C samples, the bias/scatter arithmetic of the localisation, and a reduced
 // IH-35 diagnosis (one class, one speed): fitted on R-1 only, the named model must beat the
 // nominal one on the held-out roughness conditions R-2..R-4.
