@@ -157,6 +157,7 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
                    }
                    return o;
                  }});
+    if (!hints.gauge_measured) c.back().not_applicable = "no measured channel is a gauge";
   }
   std::vector<double> base_factor;
   for (int i : run_indices) base_factor.push_back(m.experiment.runs[i].tyre_stiffness_factor);

@@ -70,6 +70,10 @@ struct CandidateEffect {
   /// Extra start points (each one full parameter vector) the fit's start is chosen from, besides
   /// `start` and the 1-parameter scan.
   std::vector<std::vector<double>> scan = {};
+  /// Why the candidate cannot apply to the data at hand (empty: it applies); it is then listed
+  /// (a `--candidates` name stays valid) but not tried, e.g. gauge_compliance without a
+  /// measured gauge channel.
+  std::string not_applicable = {};
 };
 
 /// What the baseline residual says before the candidates are built.
@@ -77,6 +81,7 @@ struct CandidateHints {
   double onset_station = NAN;  ///< front-axle station where the baseline residual sets in [m]
   double route_begin = 0;      ///< first station of the route [m]
   double route_end = NAN;      ///< last station of interest (deck end, else route end) [m]
+  bool gauge_measured = true;  ///< some measured channel is a gauge (gauge_compliance applies)
 };
 
 /// Rolling radius used by wheel_nonuniformity when the vehicle file gives none [m] (19.5 in).

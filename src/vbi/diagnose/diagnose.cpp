@@ -9,6 +9,7 @@
 #include <map>
 
 #include "vbi/compare/measured_data.hpp"
+#include "vbi/diagnose/candidate_fit.hpp"
 #include "vbi/compare/metrics.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/coupling/crossing.hpp"
@@ -221,6 +222,99 @@ std::string TailSummary(const AlignedSignals& a) {
   return out;
 }
 
+// Where the baseline residual sets in (for the profile_feature position search): per run,
+// the moving RMS (±0.05 s) of the normalised residual summed over channels; the first sample
+// above half its peak, as the simulated front-axle station then.
+CandidateHints OnsetHints(Evaluator& ev, const StudyModel& m0, const std::vector<int>& run_index) {
+  CandidateHints hints;
+  Evaluation b0 = ev.Run({}, true);
+  double best_peak = 0;
+  for (std::size_t k = 0; k < b0.aligned.size(); ++k) {
+    const AlignedSignals& a = b0.aligned[k];
+    const int n = a.samples();
+    if (n < 10) continue;
+    std::vector<double> e2(n, 0.0);
+    for (int c = 0; c < a.channels(); ++c) {
+      double ss = 0;
+      for (double v : a.measured[c]) ss += v * v;
+      const double rms = std::sqrt(ss / n) > 0 ? std::sqrt(ss / n) : 1.0;
+      for (int i = 0; i < n; ++i) e2[i] += std::pow((a.simulated[c][i] - a.measured[c][i]) / rms, 2);
+    }
+    const double dt = (a.t.back() - a.t.front()) / (n - 1);
+    const int w = std::max(1, static_cast<int>(0.05 / dt));
+    std::vector<double> cum(n + 1, 0.0);
+    for (int i = 0; i < n; ++i) cum[i + 1] = cum[i] + e2[i];
+    std::vector<double> env(n);
+    double peak = 0;
+    for (int i = 0; i < n; ++i) {
+      const int lo = std::max(0, i - w), hi = std::min(n, i + w + 1);
+      env[i] = std::sqrt((cum[hi] - cum[lo]) / (hi - lo));
+      peak = std::max(peak, env[i]);
+    }
+    if (peak <= best_peak || a.front_station.size() != static_cast<std::size_t>(n)) continue;
+    best_peak = peak;
+    for (int i = 0; i < n; ++i)
+      if (env[i] >= 0.5 * peak) {
+        hints.onset_station = a.front_station[i];
+        break;
+      }
+  }
+  const RunSpec& spec0 = m0.experiment.runs[static_cast<std::size_t>(run_index.front())];
+  const Crossing c0 = MakeCrossing(m0, spec0);
+  std::vector<double> supports;
+  if (m0.bridge) supports = m0.bridge_spec.support_stations();
+  const CrossingGeometry g = CrossingGeometry::Of(c0, supports);
+  if (!g.supports.empty()) hints.route_end = g.bridge_start + g.supports.back();
+  else if (!b0.aligned.empty() && !b0.aligned.front().front_station.empty())
+    hints.route_end = b0.aligned.front().front_station.back();
+  return hints;
+}
+
+// One candidate fitted to every measured run: its fit, uncertainties (inflated for correlated
+// residuals, N/N_eff, and the model-form level in quadrature), NRMSE, or the solver's error.
+// The residual segments and kept-sample count are filled by the first evaluation.
+CandidateOutcome FitOutcome(const CandidateEffect& eff, Evaluator& ev, const DiagnoseOptions& opt,
+                            std::vector<std::vector<std::pair<int, int>>>& segments, double& kept) {
+  CandidateOutcome co;
+  co.effect = eff;
+  const auto tc = std::chrono::steady_clock::now();
+  const int before = ev.crossings;
+  try {
+    std::vector<double> last_x;
+    std::vector<double> last_r;
+    const ResidualFn residual = [&](const std::vector<double>& x) {
+      if (!last_r.empty() && x == last_x) return last_r;
+      std::vector<double> r;
+      try {
+        Evaluation e = ev.Run(eff.overlay(x), false);
+        if (segments.empty()) segments = e.segments, kept = e.kept;
+        r = std::move(e.residual);
+      } catch (const SolverError&) {
+        r.clear();  // a step the solver cannot take: the optimizer rejects it
+      }
+      last_x = x;
+      last_r = r;
+      return r;
+    };
+    co.fit = FitCandidate(eff, residual, {opt.max_iterations, {opt.scan_points, 1, true}});
+    if (co.fit.residual.empty()) throw SolverError("the candidate's model could not be simulated");
+    co.n_eff = EffectiveOf(co.fit.residual, segments);
+    const double n = static_cast<double>(co.fit.residual.size()) * kept / co.fit.residual.size();
+    co.fit.sigma = StandardUncertainty(co.fit.jacobian, co.fit.residual, kept / std::max(1.0, co.n_eff));
+    for (std::size_t j = 0; j < co.fit.sigma.size(); ++j) {
+      const double sens = std::sqrt(SumSq(co.fit.jacobian[j]) / std::max(1.0, kept));
+      const double mf = sens > 0 ? opt.model_form_nrmse / sens : INFINITY;
+      co.fit.sigma[j] = std::hypot(co.fit.sigma[j], mf);
+    }
+    co.nrmse = std::sqrt(SumSq(co.fit.residual) / n);
+  } catch (const SolverError& e) {
+    co.error = e.what();
+  }
+  co.fit.evaluations = ev.crossings - before;
+  co.seconds = Seconds(tc);
+  return co;
+}
+
 }  // namespace
 
 Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
@@ -294,140 +388,25 @@ Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
   }
   Evaluator ev(experiment, opt.overrides, work, run_index, data);
 
-  // Where the baseline residual sets in (for the profile_feature position search): per run,
-  // the moving RMS (±0.05 s) of the normalised residual summed over channels; the first sample
-  // above half its peak, as the simulated front-axle station then.
-  CandidateHints hints;
-  {
-    Evaluation b0 = ev.Run({}, true);
-    double best_peak = 0;
-    for (std::size_t k = 0; k < b0.aligned.size(); ++k) {
-      const AlignedSignals& a = b0.aligned[k];
-      const int n = a.samples();
-      if (n < 10) continue;
-      std::vector<double> e2(n, 0.0);
-      for (int c = 0; c < a.channels(); ++c) {
-        double ss = 0;
-        for (double v : a.measured[c]) ss += v * v;
-        const double rms = std::sqrt(ss / n) > 0 ? std::sqrt(ss / n) : 1.0;
-        for (int i = 0; i < n; ++i) e2[i] += std::pow((a.simulated[c][i] - a.measured[c][i]) / rms, 2);
-      }
-      const double dt = (a.t.back() - a.t.front()) / (n - 1);
-      const int w = std::max(1, static_cast<int>(0.05 / dt));
-      std::vector<double> cum(n + 1, 0.0);
-      for (int i = 0; i < n; ++i) cum[i + 1] = cum[i] + e2[i];
-      std::vector<double> env(n);
-      double peak = 0;
-      for (int i = 0; i < n; ++i) {
-        const int lo = std::max(0, i - w), hi = std::min(n, i + w + 1);
-        env[i] = std::sqrt((cum[hi] - cum[lo]) / (hi - lo));
-        peak = std::max(peak, env[i]);
-      }
-      if (peak <= best_peak || a.front_station.size() != static_cast<std::size_t>(n)) continue;
-      best_peak = peak;
-      for (int i = 0; i < n; ++i)
-        if (env[i] >= 0.5 * peak) {
-          hints.onset_station = a.front_station[i];
-          break;
-        }
-    }
-    const RunSpec& spec0 = m0.experiment.runs[static_cast<std::size_t>(run_index.front())];
-    const Crossing c0 = MakeCrossing(m0, spec0);
-    std::vector<double> supports;
-    if (m0.bridge) supports = m0.bridge_spec.support_stations();
-    const CrossingGeometry g = CrossingGeometry::Of(c0, supports);
-    if (!g.supports.empty()) hints.route_end = g.bridge_start + g.supports.back();
-    else if (!b0.aligned.empty() && !b0.aligned.front().front_station.empty())
-      hints.route_end = b0.aligned.front().front_station.back();
-  }
+  CandidateHints hints = OnsetHints(ev, m0, run_index);
 
   // Candidates, each fitted.
+  for (const auto& dd : data)
+    for (const auto& ch : dd.channels) hints.gauge_measured |= ch.kind == ChannelKind::kGauge;
   std::vector<CandidateEffect> effects = StandardCandidates(m0, run_index, hints);
   CheckCandidateNames(opt.only, effects);
   double best_rss = INFINITY;
   std::vector<double> best_residual;
   std::vector<std::vector<std::pair<int, int>>> segments;
   double kept = 0;
-  bool gauge_measured = false;
-  for (const auto& dd : data)
-    for (const auto& ch : dd.channels) gauge_measured |= ch.kind == ChannelKind::kGauge;
   for (const auto& eff : effects) {
-    if (eff.name == "gauge_compliance" && !gauge_measured) continue;
-    if (!opt.only.empty() && eff.name != "none" &&
-        std::find(opt.only.begin(), opt.only.end(), eff.name) == opt.only.end())
-      continue;
-    CandidateOutcome co;
-    co.effect = eff;
-    const auto tc = std::chrono::steady_clock::now();
-    const int before = ev.crossings;
-    try {
-      std::vector<double> last_x;
-      std::vector<double> last_r;
-      FitProblem p;
-      p.residual = [&](const std::vector<double>& x) {
-        if (!last_r.empty() && x == last_x) return last_r;
-        std::vector<double> r;
-        try {
-          Evaluation e = ev.Run(eff.overlay(x), false);
-          if (segments.empty()) segments = e.segments, kept = e.kept;
-          r = std::move(e.residual);
-        } catch (const SolverError&) {
-          r.clear();  // a step the solver cannot take: the optimizer rejects it
-        }
-        last_x = x;
-        last_r = r;
-        return r;
-      };
-      for (const auto& par : eff.parameters) {
-        p.lower.push_back(par.lower);
-        p.upper.push_back(par.upper);
-        p.start.push_back(par.start);
-      }
-      p.max_iterations = opt.max_iterations;
-      // A coarse scan of a one-parameter candidate picks the fit's start (the misfit of a
-      // nonlinear effect can have shallow side minima).
-      if (p.start.size() == 1 && opt.scan_points > 1) {
-        double best = SumSq(p.residual(p.start));
-        for (int k = 0; k < opt.scan_points; ++k) {
-          const double x = p.lower[0] + (p.upper[0] - p.lower[0]) * (k + 0.5) / opt.scan_points;
-          const std::vector<double> r = p.residual({x});
-          if (!r.empty() && SumSq(r) < best) {
-            best = SumSq(r);
-            p.start = {x};
-          }
-        }
-      }
-      if (!eff.scan.empty()) {
-        double best = SumSq(p.residual(p.start));
-        for (const auto& x : eff.scan) {
-          const std::vector<double> r = p.residual(x);
-          if (!r.empty() && SumSq(r) < best) {
-            best = SumSq(r);
-            p.start = x;
-          }
-        }
-      }
-      co.fit = FitBounded(p, 1.0);
-      if (co.fit.residual.empty()) throw SolverError("the candidate's model could not be simulated");
-      co.n_eff = EffectiveOf(co.fit.residual, segments);
-      const double n = static_cast<double>(co.fit.residual.size()) * kept / co.fit.residual.size();
-      co.fit.sigma = StandardUncertainty(co.fit.jacobian, co.fit.residual, kept / std::max(1.0, co.n_eff));
-      for (std::size_t j = 0; j < co.fit.sigma.size(); ++j) {
-        const double sens = std::sqrt(SumSq(co.fit.jacobian[j]) / std::max(1.0, kept));
-        const double mf = sens > 0 ? opt.model_form_nrmse / sens : INFINITY;
-        co.fit.sigma[j] = std::hypot(co.fit.sigma[j], mf);
-      }
-      const double rss = SumSq(co.fit.residual);
-      co.nrmse = std::sqrt(rss / n);
-      if (rss < best_rss) {
-        best_rss = rss;
-        best_residual = co.fit.residual;
-      }
-    } catch (const SolverError& e) {
-      co.error = e.what();
+    if (!eff.not_applicable.empty() || !CandidateSelected(opt.only, eff.name)) continue;
+    CandidateOutcome co = FitOutcome(eff, ev, opt, segments, kept);
+    const double rss = co.error.empty() ? SumSq(co.fit.residual) : INFINITY;
+    if (rss < best_rss) {
+      best_rss = rss;
+      best_residual = co.fit.residual;
     }
-    co.fit.evaluations = ev.crossings - before;
-    co.seconds = Seconds(tc);
     d.candidates.push_back(std::move(co));
   }
 

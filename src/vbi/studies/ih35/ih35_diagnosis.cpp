@@ -20,6 +20,7 @@
 #include "vbi/core/error.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
+#include "vbi/diagnose/candidate_fit.hpp"
 #include "vbi/studies/ih35/ih35_study.hpp"
 #include "vbi/road/profile_spec.hpp"
 
@@ -657,9 +658,7 @@ Ih35Diagnosis DiagnoseIh35(const fs::path& experiment, const ModelOverlay& base,
     std::vector<CandidateEffect> candidates = ScaleCandidates(m, tmp);
     if (round == 0) CheckCandidateNames(o.only_candidates, candidates);
     for (auto& eff : candidates) {
-      if (used.count(eff.name)) continue;
-      if (!o.only_candidates.empty() && eff.name != "none" &&
-          std::find(o.only_candidates.begin(), o.only_candidates.end(), eff.name) == o.only_candidates.end())
+      if (used.count(eff.name) || !eff.not_applicable.empty() || !CandidateSelected(o.only_candidates, eff.name))
         continue;
       Ih35Candidate c;
       c.effect = eff;
@@ -670,43 +669,11 @@ Ih35Diagnosis DiagnoseIh35(const fs::path& experiment, const ModelOverlay& base,
         return residual_of(fit_eval(ov));
       };
       try {
-        if (eff.parameters.empty()) {
-          c.fit.residual = eval({});
-          c.fit.evaluations = 1;
-        } else {
-          FitProblem p;
-          for (const auto& q : eff.parameters) {
-            p.lower.push_back(q.lower);
-            p.upper.push_back(q.upper);
-            p.start.push_back(q.start);
-          }
-          p.residual = eval;
-          p.max_iterations = o.max_iterations;
-          // Start points: a coarse scan of the first parameter (side minima), the others at their
-          // start (candidates of up to 3 parameters), and the candidate's own start vectors.
-          double best = INFINITY;
-          int scanned = 0;
-          std::vector<std::vector<double>> starts;
-          if (p.start.size() <= 3)
-            for (int i = 0; i < 5; ++i) {
-              std::vector<double> x = p.start;
-              x[0] = p.lower[0] + (p.upper[0] - p.lower[0]) * (0.1 + 0.2 * i);
-              starts.push_back(x);
-            }
-          else
-            starts.push_back(p.start);
-          for (const auto& x : eff.scan) starts.push_back(x);
-          std::vector<double> start = p.start;
-          for (const auto& x : starts) {
-            double s = 0;
-            for (double r : eval(x)) s += r * r;
-            ++scanned;
-            if (s < best) best = s, start = x;
-          }
-          p.start = start;
-          c.fit = FitBounded(p, 1.0);
-          c.fit.evaluations += scanned;
-        }
+        // Start points: a coarse grid over the first parameter (side minima) for candidates of up
+        // to 3 parameters, the others at their start, and the candidate's own start vectors.
+        int scanned = 0;
+        c.fit = FitCandidate(eff, eval, {o.max_iterations, {5, 3, false}}, &scanned);
+        c.fit.evaluations += scanned;
         double rss = 0;
         for (double r : c.fit.residual) rss += r * r;
         c.nrmse = nrmse_of(c.fit.residual);
