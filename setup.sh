@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-PACKAGES=(cmake make g++ libceres-dev libeigen3-dev libsundials-dev libspectra-dev libtomlplusplus-dev
+PACKAGES=(cmake make g++ libceres-dev libeigen3-dev libsundials-dev libspectra-dev libtomlplusplus-dev nlohmann-json3-dev
           libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
 # Only for the fuzz build (tests/fuzz.sh): clang, and the package of libclang_rt.fuzzer.
 [ "${1:-}" = "--fuzz-deps" ] && PACKAGES+=(clang-14 libclang-rt-14-dev)

@@ -12,6 +12,7 @@
 #include "vbi/diagnose/candidate_fit.hpp"
 #include "vbi/compare/metrics.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/json.hpp"
 #include "vbi/coupling/crossing.hpp"
 #include "vbi/diagnose/synthetic.hpp"
 #include "vbi/observe/gnuplot.hpp"
@@ -122,22 +123,6 @@ double SumSq(const std::vector<double>& r) {
   double s = 0;
   for (double v : r) s += v * v;
   return s;
-}
-
-std::string JsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') { o += '\\'; o += c; }
-    else if (c == '\n') o += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) o += fmt::format("\\u{:04x}", c);
-    else o += c;
-  }
-  return o + "\"";
-}
-
-std::string JsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  return fmt::format("{:.6g}", v);
 }
 
 // The phase where the residual sits: largest mean excess of energy share over time share.
@@ -496,64 +481,53 @@ Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
 }
 
 std::string DiagnosisJson(const Diagnosis& d, const fs::path& folder) {
-  std::string j = "{\n";
-  j += fmt::format("  \"effect\": {},\n", JsonString(d.effect));
-  j += fmt::format("  \"evidence\": {},\n", JsonString(d.evidence));
   const CandidateOutcome& named = d.candidates[d.decision.named];
-  j += "  \"parameters\": [";
+  Json j;
+  j["effect"] = d.effect;
+  j["evidence"] = d.evidence;
+  j["parameters"] = Json::array();
   for (std::size_t i = 0; i < named.effect.parameters.size(); ++i) {
     const auto& p = named.effect.parameters[i];
-    j += fmt::format("{}\n    {{\"name\": {}, \"value\": {}, \"uncertainty\": {}, \"unit\": {}, "
-                     "\"lower\": {}, \"upper\": {}}}",
-                     i ? "," : "", JsonString(p.name), JsonNumber(named.fit.x[i] * p.display),
-                     JsonNumber(named.fit.sigma[i] * p.display), JsonString(p.unit),
-                     JsonNumber(p.lower * p.display), JsonNumber(p.upper * p.display));
+    j["parameters"].push_back({{"name", p.name}, {"value", JsonFigure(named.fit.x[i] * p.display)},
+                               {"uncertainty", JsonFigure(named.fit.sigma[i] * p.display)}, {"unit", p.unit},
+                               {"lower", JsonFigure(p.lower * p.display)}, {"upper", JsonFigure(p.upper * p.display)}});
   }
-  j += named.effect.parameters.empty() ? "],\n" : "\n  ],\n";
-  j += "  \"candidates\": [";
-  for (std::size_t i = 0; i < d.candidates.size(); ++i) {
-    const auto& c = d.candidates[i];
-    j += fmt::format("{}\n    {{\"effect\": {}, \"nrmse\": {}, \"bic\": {}, \"delta_bic\": {}, "
-                     "\"crossings\": {}, \"seconds\": {}, \"at_bound\": {}, \"parameters\": [",
-                     i ? "," : "", JsonString(c.effect.name), JsonNumber(c.error.empty() ? c.nrmse : NAN),
-                     JsonNumber(c.error.empty() ? c.bic : NAN),
-                     JsonNumber(c.error.empty() ? c.bic - d.candidates[d.decision.best].bic : NAN),
-                     c.fit.evaluations, JsonNumber(c.seconds), c.fit.at_bound ? "true" : "false");
+  j["candidates"] = Json::array();
+  for (const auto& c : d.candidates) {
+    const bool ok = c.error.empty();
+    Json cj = {{"effect", c.effect.name}, {"nrmse", JsonFigure(ok ? c.nrmse : NAN)},
+               {"bic", JsonFigure(ok ? c.bic : NAN)},
+               {"delta_bic", JsonFigure(ok ? c.bic - d.candidates[d.decision.best].bic : NAN)},
+               {"crossings", c.fit.evaluations}, {"seconds", JsonFigure(c.seconds)}, {"at_bound", c.fit.at_bound},
+               {"parameters", Json::array()}};
     for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k) {
       const auto& p = c.effect.parameters[k];
-      j += fmt::format("{}{{\"name\": {}, \"value\": {}, \"uncertainty\": {}, \"unit\": {}}}", k ? ", " : "",
-                       JsonString(p.name), JsonNumber(c.fit.x[k] * p.display),
-                       JsonNumber(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN),
-                       JsonString(p.unit));
+      cj["parameters"].push_back({{"name", p.name}, {"value", JsonFigure(c.fit.x[k] * p.display)},
+                                  {"uncertainty", JsonFigure(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN)},
+                                  {"unit", p.unit}});
     }
-    j += "]";
-    if (!c.error.empty()) j += fmt::format(", \"error\": {}", JsonString(c.error));
-    j += "}";
+    if (!ok) cj["error"] = c.error;
+    j["candidates"].push_back(std::move(cj));
   }
-  j += "\n  ],\n";
-  const std::string runner = d.decision.runner_up >= 0 ? d.candidates[d.decision.runner_up].effect.name : "";
-  j += fmt::format("  \"best_by_bic\": {},\n  \"runner_up\": {},\n  \"margin_delta_bic\": {},\n",
-                   JsonString(d.candidates[d.decision.best].effect.name), JsonString(runner),
-                   JsonNumber(d.decision.margin));
-  j += fmt::format("  \"decision\": {},\n", JsonString(d.decision.reason));
-  j += fmt::format("  \"baseline_nrmse\": {},\n  \"final_nrmse\": {},\n", JsonNumber(d.baseline_nrmse),
-                   JsonNumber(d.final_nrmse));
-  j += "  \"channels\": [";
-  for (std::size_t i = 0; i < d.channels.size(); ++i)
-    j += fmt::format("{}\n    {{\"run\": {}, \"channel\": {}, \"baseline_nrmse\": {}, \"final_nrmse\": {}}}",
-                     i ? "," : "", JsonString(d.channels[i].run), JsonString(d.channels[i].id),
-                     JsonNumber(d.channels[i].before), JsonNumber(d.channels[i].after));
-  j += "\n  ],\n";
-  j += "  \"measured\": [";
-  for (std::size_t i = 0; i < d.measured.size(); ++i)
-    j += fmt::format("{}{{\"run\": {}, \"file\": {}}}", i ? ", " : "", JsonString(d.measured[i].run),
-                     JsonString(fs::proximate(d.measured[i].file, folder).generic_string()));
-  j += "],\n";
-  j += fmt::format("  \"samples\": {},\n  \"effective_samples\": {},\n", JsonNumber(d.samples),
-                   JsonNumber(d.effective_samples));
-  j += fmt::format("  \"crossings\": {},\n  \"seconds\": {},\n", d.crossings, JsonNumber(d.seconds));
-  j += "  \"updated_model\": \"overlay.toml\"\n}\n";
-  return j;
+  j["best_by_bic"] = d.candidates[d.decision.best].effect.name;
+  j["runner_up"] = d.decision.runner_up >= 0 ? d.candidates[d.decision.runner_up].effect.name : "";
+  j["margin_delta_bic"] = JsonFigure(d.decision.margin);
+  j["decision"] = d.decision.reason;
+  j["baseline_nrmse"] = JsonFigure(d.baseline_nrmse);
+  j["final_nrmse"] = JsonFigure(d.final_nrmse);
+  j["channels"] = Json::array();
+  for (const auto& c : d.channels)
+    j["channels"].push_back({{"run", c.run}, {"channel", c.id}, {"baseline_nrmse", JsonFigure(c.before)},
+                             {"final_nrmse", JsonFigure(c.after)}});
+  j["measured"] = Json::array();
+  for (const auto& m : d.measured)
+    j["measured"].push_back({{"run", m.run}, {"file", fs::proximate(m.file, folder).generic_string()}});
+  j["samples"] = JsonFigure(d.samples);
+  j["effective_samples"] = JsonFigure(d.effective_samples);
+  j["crossings"] = d.crossings;
+  j["seconds"] = JsonFigure(d.seconds);
+  j["updated_model"] = "overlay.toml";
+  return JsonText(j);
 }
 
 void WriteDiagnosis(const Diagnosis& d, const OutputDir& out) {

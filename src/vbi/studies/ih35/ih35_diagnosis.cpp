@@ -18,6 +18,7 @@
 
 #include "vbi/core/csv_table.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/json.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
 #include "vbi/diagnose/candidate_fit.hpp"
@@ -412,17 +413,6 @@ void CopyTree(const fs::path& from, const fs::path& to) {
   }
 }
 
-std::string JsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (c == '\n') o += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) o += fmt::format("\\u{:04x}", c);
-    else o += c;
-  }
-  return o + "\"";
-}
-std::string JsonNumber(double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x) : "null"; }
 
 }  // namespace
 
@@ -936,86 +926,79 @@ void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
     if (r.decision.named > 0) named.push_back(&r.candidates[r.decision.named]);
   const Ih35Round& first = d.rounds.front();
   {
-    std::string j = "{\n";
-    j += fmt::format("  \"effect\": {},\n", JsonString(d.effects.empty() ? "none" : fmt::format("{}", fmt::join(d.effects, " + "))));
-    j += fmt::format("  \"effects\": [{}],\n", [&] {
-      std::string s;
-      for (std::size_t i = 0; i < d.effects.size(); ++i) s += (i ? ", " : "") + JsonString(d.effects[i]);
-      return s;
-    }());
+    Json j;
+    j["effect"] = d.effects.empty() ? "none" : fmt::format("{}", fmt::join(d.effects, " + "));
+    j["effects"] = d.effects;
     std::string evidence;
     for (std::size_t i = 0; i < d.rounds.size(); ++i)
       evidence += fmt::format("{}round {}: {}", i ? " " : "", i + 1, d.rounds[i].decision.reason);
-    j += fmt::format("  \"evidence\": {},\n", JsonString(evidence));
-    j += "  \"parameters\": [";
-    bool firstp = true;
+    j["evidence"] = evidence;
+    j["parameters"] = Json::array();
     for (const auto* c : named)
       for (std::size_t i = 0; i < c->effect.parameters.size(); ++i) {
         const auto& p = c->effect.parameters[i];
-        j += fmt::format("{}\n    {{\"effect\": {}, \"name\": {}, \"value\": {}, \"uncertainty\": {}, \"unit\": {}, \"lower\": {}, \"upper\": {}}}",
-                         firstp ? "" : ",", JsonString(c->effect.name), JsonString(p.name), JsonNumber(c->fit.x[i] * p.display),
-                         JsonNumber(i < c->fit.sigma.size() ? c->fit.sigma[i] * p.display : NAN), JsonString(p.unit),
-                         JsonNumber(p.lower * p.display), JsonNumber(p.upper * p.display));
-        firstp = false;
+        j["parameters"].push_back({{"effect", c->effect.name}, {"name", p.name},
+                                   {"value", JsonFigure(c->fit.x[i] * p.display)},
+                                   {"uncertainty", JsonFigure(i < c->fit.sigma.size() ? c->fit.sigma[i] * p.display : NAN)},
+                                   {"unit", p.unit}, {"lower", JsonFigure(p.lower * p.display)},
+                                   {"upper", JsonFigure(p.upper * p.display)}});
       }
-    j += "\n  ],\n  \"rounds\": [";
-    for (std::size_t ri = 0; ri < d.rounds.size(); ++ri) {
-      const auto& r = d.rounds[ri];
-      j += fmt::format("{}\n    {{\"named\": {}, \"best_by_bic\": {}, \"runner_up\": {}, \"margin_delta_bic\": {}, \"decision\": {}, \"candidates\": [",
-                       ri ? "," : "", JsonString(r.effect), JsonString(r.candidates[r.decision.best].effect.name),
-                       JsonString(r.decision.runner_up >= 0 ? r.candidates[r.decision.runner_up].effect.name : ""),
-                       JsonNumber(r.decision.margin), JsonString(r.decision.reason));
-      for (std::size_t i = 0; i < r.candidates.size(); ++i) {
-        const auto& c = r.candidates[i];
-        j += fmt::format("{}\n      {{\"effect\": {}, \"nrmse\": {}, \"bic\": {}, \"delta_bic\": {}, \"crossings_evaluations\": {}, \"seconds\": {}, \"at_bound\": {}, \"parameters\": [",
-                         i ? "," : "", JsonString(c.effect.name), JsonNumber(c.nrmse), JsonNumber(c.bic),
-                         JsonNumber(c.bic - r.candidates[r.decision.best].bic), c.fit.evaluations, JsonNumber(c.seconds),
-                         c.fit.at_bound ? "true" : "false");
+    auto three = [](const double (&v)[3]) { return Json::array({JsonFigure(v[0]), JsonFigure(v[1]), JsonFigure(v[2])}); };
+    j["rounds"] = Json::array();
+    for (const auto& r : d.rounds) {
+      Json rj = {{"named", r.effect}, {"best_by_bic", r.candidates[r.decision.best].effect.name},
+                 {"runner_up", r.decision.runner_up >= 0 ? r.candidates[r.decision.runner_up].effect.name : ""},
+                 {"margin_delta_bic", JsonFigure(r.decision.margin)}, {"decision", r.decision.reason},
+                 {"candidates", Json::array()}};
+      for (const auto& c : r.candidates) {
+        Json cj = {{"effect", c.effect.name}, {"nrmse", JsonFigure(c.nrmse)}, {"bic", JsonFigure(c.bic)},
+                   {"delta_bic", JsonFigure(c.bic - r.candidates[r.decision.best].bic)},
+                   {"crossings_evaluations", c.fit.evaluations}, {"seconds", JsonFigure(c.seconds)},
+                   {"at_bound", c.fit.at_bound}, {"parameters", Json::array()}};
         for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k) {
           const auto& p = c.effect.parameters[k];
-          j += fmt::format("{}{{\"name\": {}, \"value\": {}, \"uncertainty\": {}, \"unit\": {}}}", k ? ", " : "",
-                           JsonString(p.name), JsonNumber(c.fit.x[k] * p.display),
-                           JsonNumber(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN), JsonString(p.unit));
+          cj["parameters"].push_back({{"name", p.name}, {"value", JsonFigure(c.fit.x[k] * p.display)},
+                                      {"uncertainty", JsonFigure(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN)},
+                                      {"unit", p.unit}});
         }
-        j += fmt::format("], \"validation\": {{\"within_10\": [{}, {}, {}], \"mean_dynamic\": [{}, {}, {}], \"rms\": [{}, {}, {}]}}",
-                         JsonNumber(c.validation_within10[0]), JsonNumber(c.validation_within10[1]), JsonNumber(c.validation_within10[2]),
-                         JsonNumber(c.validation_mean[0]), JsonNumber(c.validation_mean[1]), JsonNumber(c.validation_mean[2]),
-                         JsonNumber(c.validation_rms[0]), JsonNumber(c.validation_rms[1]), JsonNumber(c.validation_rms[2]));
-        if (!c.error.empty()) j += ", \"error\": " + JsonString(c.error);
-        j += "}";
+        cj["validation"] = {{"within_10", three(c.validation_within10)}, {"mean_dynamic", three(c.validation_mean)},
+                            {"rms", three(c.validation_rms)}};
+        if (!c.error.empty()) cj["error"] = c.error;
+        rj["candidates"].push_back(std::move(cj));
       }
-      j += "]}";
+      j["rounds"].push_back(std::move(rj));
     }
-    j += "\n  ],\n";
-    j += fmt::format("  \"best_by_bic\": {},\n", JsonString(first.candidates[first.decision.best].effect.name));
-    j += fmt::format("  \"runner_up\": {},\n", JsonString(first.decision.runner_up >= 0 ? first.candidates[first.decision.runner_up].effect.name : ""));
-    j += fmt::format("  \"margin_delta_bic\": {},\n", JsonNumber(first.decision.margin));
-    j += fmt::format("  \"decision\": {},\n", JsonString(first.decision.reason));
-    j += fmt::format("  \"objective\": {},\n", JsonString(o.objective));
-    j += fmt::format("  \"baseline_nrmse\": {},\n  \"final_nrmse\": {},\n", JsonNumber(d.baseline_nrmse), JsonNumber(d.final_nrmse));
-    j += fmt::format("  \"measured\": {},\n", JsonString(o.observations.generic_string()));
-    j += fmt::format("  \"fit_roughness\": [{}],\n  \"validate_roughness\": [{}],\n", fmt::join(o.fit_roughness, ", "),
-                     fmt::join(o.validate_roughness, ", "));
-    j += fmt::format("  \"samples\": {},\n  \"effective_samples\": {},\n", JsonNumber(d.samples), JsonNumber(d.effective_samples));
-    j += "  \"validation\": {";
-    for (int si = 0; si < 3; ++si) {
-      const int s = kSpeeds[si];
+    j["best_by_bic"] = first.candidates[first.decision.best].effect.name;
+    j["runner_up"] = first.decision.runner_up >= 0 ? first.candidates[first.decision.runner_up].effect.name : "";
+    j["margin_delta_bic"] = JsonFigure(first.decision.margin);
+    j["decision"] = first.decision.reason;
+    j["objective"] = o.objective;
+    j["baseline_nrmse"] = JsonFigure(d.baseline_nrmse);
+    j["final_nrmse"] = JsonFigure(d.final_nrmse);
+    j["measured"] = o.observations.generic_string();
+    j["fit_roughness"] = o.fit_roughness;
+    j["validate_roughness"] = o.validate_roughness;
+    j["samples"] = JsonFigure(d.samples);
+    j["effective_samples"] = JsonFigure(d.effective_samples);
+    j["validation"] = Json::object();
+    for (int s : kSpeeds) {
       const auto [obs_n, pred_n] = MeanDynamic(d.observed, d.nominal, o.validate_roughness, s);
-      const auto [obs_f, pred_f] = MeanDynamic(d.observed, d.fitted, o.validate_roughness, s);
-      j += fmt::format("{}\n    \"{}mph\": {{\"within_10_nominal\": {}, \"within_10_fitted\": {}, \"within_10_dymol\": {}, "
-                       "\"mean_dynamic_measured\": {}, \"mean_dynamic_nominal\": {}, \"mean_dynamic_fitted\": {}, "
-                       "\"rms_nominal\": {}, \"rms_fitted\": {}}}",
-                       si ? "," : "", s, JsonNumber(Within10(d.nominal_validation, s)), JsonNumber(Within10(d.fitted_validation, s)),
-                       JsonNumber(DymolWithin10(d.nominal_validation, s)), JsonNumber(obs_n), JsonNumber(pred_n), JsonNumber(pred_f),
-                       JsonNumber(ScaleRms(d.observed, d.nominal, o.validate_roughness, s)),
-                       JsonNumber(ScaleRms(d.observed, d.fitted, o.validate_roughness, s)));
-      (void)obs_f;
+      const auto pred_f = MeanDynamic(d.observed, d.fitted, o.validate_roughness, s).second;
+      j["validation"][fmt::format("{}mph", s)] = {
+          {"within_10_nominal", JsonFigure(Within10(d.nominal_validation, s))},
+          {"within_10_fitted", JsonFigure(Within10(d.fitted_validation, s))},
+          {"within_10_dymol", JsonFigure(DymolWithin10(d.nominal_validation, s))},
+          {"mean_dynamic_measured", JsonFigure(obs_n)}, {"mean_dynamic_nominal", JsonFigure(pred_n)},
+          {"mean_dynamic_fitted", JsonFigure(pred_f)},
+          {"rms_nominal", JsonFigure(ScaleRms(d.observed, d.nominal, o.validate_roughness, s))},
+          {"rms_fitted", JsonFigure(ScaleRms(d.observed, d.fitted, o.validate_roughness, s))}};
     }
-    j += "\n  },\n";
-    j += fmt::format("  \"evaluations\": {},\n  \"crossings\": {},\n  \"seconds\": {},\n", d.evaluations, d.crossings, JsonNumber(d.seconds));
-    j += "  \"updated_model\": \"overlay.toml\"\n}\n";
+    j["evaluations"] = d.evaluations;
+    j["crossings"] = d.crossings;
+    j["seconds"] = JsonFigure(d.seconds);
+    j["updated_model"] = "overlay.toml";
     std::ofstream f(out.File("diagnosis.json"));
-    f << j;
+    f << JsonText(j);
   }
 
   // report.md
