@@ -316,6 +316,9 @@ int CmdDiagnose(const fs::path& experiment, const ModelOverlay& overlay, const s
   WriteDiagnosis(d, out);
   out.Commit();
   fmt::print("effect: {}\n", d.effect);
+  if (d.decision.suggested >= 0)
+    fmt::print("suggested, not named (below the model-form floor): {}\n",
+               d.candidates[static_cast<std::size_t>(d.decision.suggested)].effect.name);
   const auto& named = d.candidates[static_cast<std::size_t>(d.decision.named)];
   for (std::size_t i = 0; i < named.effect.parameters.size(); ++i)
     fmt::print("  {} = {:.4g} ± {:.2g} {}\n", named.effect.parameters[i].name,

@@ -41,9 +41,15 @@ std::vector<double> StaticSpringLoads(const VehicleModel& v) {
   return out;
 }
 
-std::vector<CandidateParameter> LeafFrictionParameters() {
+CandidateParameter QuantityParameter(std::string name, OutQty q, const OutputUnits& u, double lower, double upper,
+                                     double start) {
+  return {std::move(name), u.Symbol(q), u.FromSi(q, 1.0), lower, upper, start};
+}
+
+std::vector<CandidateParameter> LeafFrictionParameters(const OutputUnits& u) {
   constexpr double in = 0.0254;
-  return {{"ratio", "%", 100, 0.0, 0.15, 0.03}, {"rate_length", "in", 1 / in, 0.01 * in, 1.0 * in, 0.1 * in}};
+  return {{"ratio", "%", 100, 0.0, 0.15, 0.03},
+          QuantityParameter("rate_length", OutQty::kDisplacement, u, 0.01 * in, 1.0 * in, 0.1 * in)};
 }
 
 std::vector<std::vector<double>> LeafFrictionStarts() {
@@ -52,10 +58,10 @@ std::vector<std::vector<double>> LeafFrictionStarts() {
 }
 
 CandidateEffect TyreEnvelopingCandidate(double own_envelope, const std::string& origin,
-                                        std::string description) {
+                                        std::string description, const OutputUnits& u) {
   constexpr double in = 0.0254;
   return {"tyre_enveloping", std::move(description),
-          {{"length", "in", 1 / in, 0.0, 16 * in, std::clamp(own_envelope, 0.0, 16 * in)}},
+          {QuantityParameter("length", OutQty::kDisplacement, u, 0.0, 16 * in, std::clamp(own_envelope, 0.0, 16 * in))},
           [=](const std::vector<double>& x) {
             ModelOverlay o;
             o.Set("experiment.tyre_envelope", fmt::format("{:.8g} m", x[0]), origin);
@@ -68,6 +74,7 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
                                                 const CandidateHints& hints) {
   std::vector<CandidateEffect> c;
   const std::string origin = "vbi diagnose";
+  const OutputUnits u(m.experiment.output_units);  // of the parameters as reported
   c.push_back({"none", "the model as it is", {}, [](const std::vector<double>&) { return ModelOverlay{}; }});
 
   const std::string vtarget = "vehicle:" + m.experiment.vehicle_file.stem().string();
@@ -90,6 +97,7 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
   // Friction keys per suspension group: [[axle]] k → axle[k].friction, [[tandem]] j (its corner
   // springs, links "<tandem>R/L") → tandem[j].friction.
   std::vector<std::pair<std::string, double>> friction_keys;
+  std::vector<std::string> friction_groups;  // the group of each key ("1", "23")
   {
     const auto groups = StaticSpringLoadsByAxle(*m.vehicle);
     for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -99,7 +107,7 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
       for (std::size_t j = 0; j < tandem_names.size() && key.empty(); ++j)
         if (tandem_names[j] == groups[g].first) key = fmt::format("{}.tandem[{}].friction", vtarget, j);
       if (key.empty() && g < axle_names.size()) key = fmt::format("{}.axle[{}].friction", vtarget, g);
-      if (!key.empty()) friction_keys.push_back({key, groups[g].second});
+      if (!key.empty()) friction_keys.push_back({key, groups[g].second}), friction_groups.push_back(groups[g].first);
     }
   }
   // Over leaf friction already in the model (a diagnosis of its own updated model) the Coulomb
@@ -123,7 +131,7 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
   c.push_back({"suspension_friction",
                "leaf-spring friction (Fancher) on every suspension spring: envelope ±ratio x the "
                "spring's static load, approached over the rate length",
-               LeafFrictionParameters(),
+               LeafFrictionParameters(u),
                [=](const std::vector<double>& x) {
                  ModelOverlay o;
                  for (const auto& [key, load] : friction_keys) {
@@ -134,6 +142,36 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
                  return o;
                },
                LeafFrictionStarts()});
+  // The Coulomb form with one ratio per suspension group (axle or tandem): real trucks' leaves
+  // differ axle to axle (issue 16: one ratio for every axle left a third of the gap when the
+  // axles' friction differed). Each extra ratio is a parameter the BIC pays for. Starts: equal
+  // ratios (the one-ratio fit's typical values) and each group's alone.
+  if (friction_keys.size() > 1) {
+    const std::size_t ng = friction_keys.size();
+    std::vector<CandidateParameter> ps;
+    for (std::size_t g = 0; g < ng; ++g) ps.push_back({"ratio_" + friction_groups[g], "%", 100, 0.0, 0.15, 0.03});
+    std::vector<std::vector<double>> starts = {std::vector<double>(ng, 0.08)};
+    for (std::size_t g = 0; g < ng; ++g) {
+      std::vector<double> x(ng, 0.01);
+      x[g] = 0.08;
+      starts.push_back(x);
+    }
+    c.push_back({"suspension_friction",
+                 "Coulomb friction per suspension group (axle or tandem): slip force = that group's ratio x "
+                 "its springs' static load",
+                 ps,
+                 [=](const std::vector<double>& x) {
+                   ModelOverlay o;
+                   for (std::size_t g = 0; g < friction_keys.size(); ++g) {
+                     const auto& [key, load] = friction_keys[g];
+                     o.Set(key + ".kind", "coulomb", origin);
+                     o.Set(key + ".force", fmt::format("{:.6g} N", x[g] * load), origin);
+                     if (leaf_in_model) o.Unset(key + ".rate_length", origin);
+                   }
+                   return o;
+                 },
+                 starts});
+  }
   if (m.bridge) {
     c.push_back({"bridge_damping", "bridge damping ratio of critical (bridge.damping.ratio)",
                  {{"ratio", "%", 100, 0.002, 0.10, 0.02}},
@@ -184,13 +222,13 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
   }
 
   c.push_back(TyreEnvelopingCandidate(m.experiment.tyre_envelope, origin,
-                                      "tyre envelope length (the profile averaged over the contact length)"));
+                                      "tyre envelope length (the profile averaged over the contact length)", u));
 
   const std::size_t n_tandems = tandem_names.size();
   const std::size_t n_axles = axle_names.size();
   if (n_tandems > 0) {
     c.push_back({"tandem_member_mass", "walking-beam (connecting member) mass per side, every tandem",
-                 {{"mass", "lbm", 1 / 0.45359237, 0.0, 500.0, 100.0}},
+                 {QuantityParameter("mass", OutQty::kMass, u, 0.0, 500.0, 100.0)},
                  [=](const std::vector<double>& x) {
                    ModelOverlay o;
                    for (std::size_t i = 0; i < n_tandems; ++i)
@@ -210,10 +248,11 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
           radius = t.nonuniformity.rolling_radius;
       const std::string axle = k < axle_names.size() ? axle_names[k] : std::to_string(k);
       c.push_back({"wheel_nonuniformity",
-                   fmt::format("radial force variation A cos(s/R + phi) of axle {}'s wheels, R = {:.4g} in fixed; "
-                               "a = A cos phi, b = A sin phi", axle, radius / 0.0254),
-                   {{"a", "lbf", 1 / lbf, -1000 * lbf, 1000 * lbf, 0.0},
-                    {"b", "lbf", 1 / lbf, -1000 * lbf, 1000 * lbf, 0.0}},
+                   fmt::format("radial force variation A cos(s/R + phi) of axle {}'s wheels, R = {:.4g} {} fixed; "
+                               "a = A cos phi, b = A sin phi", axle, u.FromSi(OutQty::kDisplacement, radius),
+                               u.Symbol(OutQty::kDisplacement)),
+                   {QuantityParameter("a", OutQty::kForce, u, -1000 * lbf, 1000 * lbf, 0.0),
+                    QuantityParameter("b", OutQty::kForce, u, -1000 * lbf, 1000 * lbf, 0.0)},
                    [=](const std::vector<double>& x) {
                      ModelOverlay o;
                      const std::string key = fmt::format("{}.axle[{}].nonuniformity", vtarget, k);
@@ -244,16 +283,23 @@ std::vector<CandidateEffect> StandardCandidates(const StudyModel& m,
     if (!(x_hi > x_lo + 1)) x_hi = x_lo + 1;
     const double onset = std::isfinite(hints.onset_station) ? std::clamp(hints.onset_station, x_lo, x_hi)
                                                             : 0.5 * (x_lo + x_hi);
+    // Starts: positions from the localisation (onset − 3 m … + 0.5 m), both signs, a 1-m feature
+    // and a short one (0.15 m: a pothole, a joint, a short bump; issue 16: a 0.3-m lower bound
+    // made the fit settle on a longer, lower bump 6 ft away).
     std::vector<std::vector<double>> scan;
-    for (double dx : {-3.0, -2.0, -1.0, -0.5, 0.0, 0.5})
-      for (double h : {0.5 * in, -0.5 * in}) scan.push_back({std::clamp(onset + dx, x_lo, x_hi), h, 1.0});
+    for (double len : {1.0, 0.15})
+      for (double dx : {-3.0, -2.0, -1.0, -0.5, 0.0, 0.5})
+        for (double h : {0.5 * in, -0.5 * in}) scan.push_back({std::clamp(onset + dx, x_lo, x_hi), h, len});
+    // Lengths: 0.05-3 m for a bump (a joint to a short hump), 0.05-6 m for a settlement ramp
+    // (an approach slab's length).
     for (std::string kind : {"half_sine", "ramp"}) {
+      const double max_length = kind == "ramp" ? 6.0 : 3.0;
       c.push_back({"profile_feature",
                    fmt::format("one {} ({}) on the road: leading edge, height, length", kind,
                                kind == "ramp" ? "a settlement: the height is kept after it" : "a bump"),
-                   {{"position", "ft", 1 / 0.3048, x_lo, x_hi, onset},
-                    {"height", "in", 1 / in, -3 * in, 3 * in, 0.5 * in},
-                    {"length", "ft", 1 / 0.3048, 0.3, 6.0, 1.0}},
+                   {QuantityParameter("position", OutQty::kStation, u, x_lo, x_hi, onset),
+                    QuantityParameter("height", OutQty::kDisplacement, u, -3 * in, 3 * in, 0.5 * in),
+                    QuantityParameter("length", OutQty::kStation, u, 0.05, max_length, 1.0)},
                    [=](const std::vector<double>& x) {
                      ModelOverlay o;
                      for (const auto& [p, n] : targets) {

@@ -10,6 +10,8 @@
 //                         Coulomb law smoothed over β; with β free the two parameters trade off
 //                         in a single crossing. Leaf friction in data shows as a Coulomb ratio.
 //                         Keys: [[axle]] k → axle[k].friction, [[tandem]] j → tandem[j].friction.
+//                         With two or more suspension groups also a Coulomb form with one ratio
+//                         per group (ratio_<group> ∈ [0, 0.15]): axles' leaves differ.
 //   bridge_damping        ratio ζ ∈ [0.2 %, 10 %] of critical: bridge.damping.ratio.
 //   speed_tyre_stiffness  factor f ∈ [0.7, 1.5] on every tyre stiffness of the diagnosed runs
 //                         (the tyre stiffness at the run's speed, report ch. 9: 4000 lbf/in at
@@ -36,11 +38,12 @@
 //                         radius of a 22.5-in truck tyre). Signature: a tyre-force line at V/(2πR).
 //   profile_feature       one per kind (half_sine: a bump; ramp: a settlement, height kept after
 //                         it): leading-edge station x [route], height h ∈ [−3, 3] in, length
-//                         L ∈ [0.3, 6 m] of one feature appended to every diagnosed run's profile
-//                         (experiment.profile[p].feature[N], N = its feature count), path both.
-//                         The position search starts where the baseline residual sets in
-//                         (CandidateHints::onset_station): a scan of x ∈ onset + [−3, +0.5] m at
-//                         h = ±0.5 in, L = 1 m, then the 3-parameter fit.
+//                         L ∈ [0.05, 3 m] (bump) or [0.05, 6 m] (ramp) of one feature appended to
+//                         every diagnosed run's profile (experiment.profile[p].feature[N], N = its
+//                         feature count), path both. The position search starts where the
+//                         baseline residual sets in (CandidateHints::onset_station): a scan of
+//                         x ∈ onset + [−3, +0.5] m at h = ±0.5 in, L = 1 m and 0.15 m, then the
+//                         3-parameter fit.
 #pragma once
 
 #include <cmath>
@@ -49,6 +52,7 @@
 #include <utility>
 #include <vector>
 
+#include "vbi/core/output_units.hpp"
 #include "vbi/core/overlay.hpp"
 #include "vbi/study/study.hpp"
 
@@ -56,10 +60,15 @@ namespace vbi {
 
 struct CandidateParameter {
   std::string name;      ///< "ratio", "factor"
-  std::string unit;      ///< display unit: "%", "-"
+  std::string unit;      ///< display unit: "%", "-", or the experiment's output unit ("in" | "mm")
   double display = 1;    ///< display value of 1 internal unit (100 for %)
-  double lower = 0, upper = 1, start = 0;  ///< internal units
+  double lower = 0, upper = 1, start = 0;  ///< internal units (SI)
 };
+
+/// A parameter that is a physical quantity (SI inside), shown in the experiment's output units
+/// (`u`: in | mm, ft | m, lbf | kN, lbm | kg; core/output_units.hpp).
+CandidateParameter QuantityParameter(std::string name, OutQty q, const OutputUnits& u, double lower, double upper,
+                                     double start);
 
 struct CandidateEffect {
   std::string name;         ///< "suspension_friction", ...
@@ -95,13 +104,13 @@ std::vector<std::pair<std::string, double>> StaticSpringLoadsByAxle(const Vehicl
 
 /// The parameters of the leaf form of suspension_friction — the ratio of the envelope to the
 /// static load (0-15 %) and Fancher's rate length beta (0.01-1 in) — and its extra start points.
-std::vector<CandidateParameter> LeafFrictionParameters();
+std::vector<CandidateParameter> LeafFrictionParameters(const OutputUnits& u);
 std::vector<std::vector<double>> LeafFrictionStarts();
 
 /// tyre_enveloping: the experiment's envelope length, 0-16 in, starting at the model's own
 /// (experiment.tyre_envelope, set with `origin`).
 CandidateEffect TyreEnvelopingCandidate(double own_envelope, const std::string& origin,
-                                        std::string description);
+                                        std::string description, const OutputUnits& u);
 
 /// The candidates for diagnosing runs `run_indices` (indices into m.experiment.runs, each from a
 /// [[run]] table) of the loaded model, `none` first.

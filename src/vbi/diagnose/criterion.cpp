@@ -72,10 +72,12 @@ NamingDecision NameEffect(std::vector<CandidateScore>& s, int none_index, double
   d.improvement = base - s[d.best].nrmse;
   const double dbic = s[none_index].bic - s[d.best].bic;
   if (d.improvement < o.floor_absolute || d.improvement < o.floor_relative * base) {
+    if (dbic >= o.min_delta_bic) d.suggested = d.best;
     d.reason = fmt::format(
         "{} scores best but lowers the NRMSE only by {:.4f} (from {:.4f}); the floor for honest "
         "model-form differences is {:.3f} and {:.0f} % of the baseline",
-        s[d.best].name, d.improvement, base, o.floor_absolute, 100 * o.floor_relative) + saturated;
+        s[d.best].name, d.improvement, base, o.floor_absolute, 100 * o.floor_relative) +
+        (d.suggested >= 0 ? fmt::format("; its BIC beats none by {:.1f}: suggested, not named", dbic) : "") + saturated;
     return d;
   }
   if (dbic < o.min_delta_bic) {

@@ -16,7 +16,8 @@
 // integrator, step, discretisation): an effect is named only if it lowers the overall NRMSE
 // by at least `floor_absolute` (in NRMSE, 0.02 = 2 % of the measured RMS) AND by
 // `floor_relative` of the baseline, and if it beats `none` by `min_delta_bic`. Otherwise the
-// diagnosis is `none`.
+// diagnosis is `none`; a best candidate that beats `none` by the BIC margin but not by the
+// floor is reported as suggested, not named (NamingDecision::suggested).
 #pragma once
 
 #include <string>
@@ -47,6 +48,9 @@ struct NamingDecision {
   int best = -1;        ///< index of the lowest BIC
   int runner_up = -1;   ///< lowest BIC of another effect than the best
   int named = -1;       ///< the named candidate (the best, or `none` if the floor is not passed)
+  /// The best when it beats `none` by the BIC margin but not by the floor: "suggested, not
+  /// named" (an engineer should see a 5 % damping the floor hides); −1 otherwise.
+  int suggested = -1;
   double margin = 0;    ///< ΔBIC of the runner-up over the best [-]
   double improvement = 0;  ///< baseline NRMSE − best NRMSE [-]
   std::string reason;   ///< one sentence

@@ -418,6 +418,7 @@ Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
   d.decision.best = score_of[d.decision.best];
   d.decision.named = score_of[d.decision.named];
   if (d.decision.runner_up >= 0) d.decision.runner_up = score_of[d.decision.runner_up];
+  if (d.decision.suggested >= 0) d.decision.suggested = score_of[d.decision.suggested];
 
   // Closing the loop: the updated overlay, rerun; before/after.
   d.updated_overlay = work;
@@ -480,6 +481,19 @@ Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
   return d;
 }
 
+namespace {
+// "ratio = 4.907 ± 1.3 %, ..." of a fitted candidate.
+std::string ParameterText(const CandidateOutcome& c) {
+  std::string ps;
+  for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k)
+    ps += fmt::format("{}{} = {:.4g} ± {:.2g} {}", k ? ", " : "", c.effect.parameters[k].name,
+                      c.fit.x[k] * c.effect.parameters[k].display,
+                      k < c.fit.sigma.size() ? c.fit.sigma[k] * c.effect.parameters[k].display : NAN,
+                      c.effect.parameters[k].unit);
+  return ps.empty() ? "no parameter" : ps;
+}
+}  // namespace
+
 std::string DiagnosisJson(const Diagnosis& d, const fs::path& folder) {
   const CandidateOutcome& named = d.candidates[d.decision.named];
   Json j;
@@ -513,6 +527,17 @@ std::string DiagnosisJson(const Diagnosis& d, const fs::path& folder) {
   j["runner_up"] = d.decision.runner_up >= 0 ? d.candidates[d.decision.runner_up].effect.name : "";
   j["margin_delta_bic"] = JsonFigure(d.decision.margin);
   j["decision"] = d.decision.reason;
+  if (d.decision.suggested >= 0) {
+    const CandidateOutcome& c = d.candidates[d.decision.suggested];
+    Json sj = {{"effect", c.effect.name}, {"nrmse", JsonFigure(c.nrmse)}, {"parameters", Json::array()}};
+    for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k) {
+      const auto& p = c.effect.parameters[k];
+      sj["parameters"].push_back({{"name", p.name}, {"value", JsonFigure(c.fit.x[k] * p.display)},
+                                  {"uncertainty", JsonFigure(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN)},
+                                  {"unit", p.unit}});
+    }
+    j["suggested"] = std::move(sj);
+  }
   j["baseline_nrmse"] = JsonFigure(d.baseline_nrmse);
   j["final_nrmse"] = JsonFigure(d.final_nrmse);
   j["channels"] = Json::array();
@@ -590,6 +615,14 @@ void WriteDiagnosis(const Diagnosis& d, const OutputDir& out) {
   }
   r << fmt::format("\n\nOverall NRMSE {:.4f} → {:.4f} ({:+.0f} %).\n\n", d.baseline_nrmse, d.final_nrmse,
                    100 * (d.final_nrmse / d.baseline_nrmse - 1));
+  if (d.decision.suggested >= 0) {
+    const CandidateOutcome& c = d.candidates[d.decision.suggested];
+    r << fmt::format("**Suggested, not named: `{}`** — {}: NRMSE {:.4f} → {:.4f}, ΔBIC {:.0f} over none; the "
+                     "improvement ({:.4f}) is below the floor for honest model-form differences, so it is not "
+                     "named (`vbi run {}/overlay.toml` stays the model as it was).\n\n",
+                     c.effect.name, ParameterText(c), d.baseline_nrmse, c.nrmse, d.candidates.front().bic - c.bic,
+                     d.baseline_nrmse - c.nrmse, out.target().filename().string());
+  }
   r << "## Evidence\n\n" << d.evidence << "\n\n";
   r << fmt::format("Samples {:.0f}, effective independent samples {:.0f} (correlation length {:.1f} samples).\n\n",
                    d.samples, d.effective_samples, d.samples / std::max(1.0, d.effective_samples));

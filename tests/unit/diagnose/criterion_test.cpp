@@ -87,6 +87,19 @@ TEST(NameEffect, BelowTheModelFormFloorItIsNone) {
   EXPECT_EQ(d.best, 1);
   EXPECT_EQ(s[d.named].name, "none");
   EXPECT_NE(d.reason.find("floor"), std::string::npos);
+  // ...but its BIC beats none by far: suggested, not named (issue 16: the hidden 5 % damping
+  // an engineer must see), with the reason saying so.
+  EXPECT_EQ(d.suggested, 1);
+  EXPECT_NE(d.reason.find("suggested, not named"), std::string::npos) << d.reason;
+}
+
+TEST(NameEffect, NothingIsSuggestedWhenNamedOrWhenTheBicMarginIsWeak) {
+  auto named = Scores(0.10, 0.07, 0.095);
+  EXPECT_EQ(NameEffect(named, 0, 10000, 1000).suggested, -1);  // named: nothing merely suggested
+  auto weak = Scores(0.050, 0.049, 0.0495);                     // below the floor and ΔBIC < 10
+  const NamingDecision d = NameEffect(weak, 0, 100, 5);
+  EXPECT_EQ(weak[d.named].name, "none");
+  EXPECT_EQ(d.suggested, -1) << d.reason;
 }
 
 TEST(NameEffect, RelativeFloorGuardsLargeBaselines) {

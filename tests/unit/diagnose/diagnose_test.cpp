@@ -90,14 +90,15 @@ TEST(Diagnose, ShippedDemonstrationNamesSuspensionFriction) {
     const Diagnosis d2 = Diagnose(o.experiment(), o, {{"N_30mph", kRoot / "experiments/data/diagnosis/N_30mph.csv"}}, again);
     EXPECT_EQ(d2.effect, "none") << d2.decision.reason;
     EXPECT_NEAR(d2.baseline_nrmse, d.final_nrmse, 1e-6);
-    // Both friction forms ran: the Coulomb form removes the leaf's rate length (overlay unset).
+    // Every friction form ran (Coulomb, leaf, Coulomb per axle): the Coulomb forms remove the
+    // leaf's rate length (overlay unset).
     int friction_forms = 0;
     for (const auto& c : d2.candidates)
       if (c.effect.name == "suspension_friction") {
         ++friction_forms;
         EXPECT_EQ(c.error, "") << c.effect.description;
       }
-    EXPECT_EQ(friction_forms, 2);
+    EXPECT_EQ(friction_forms, 3);
   }
   const std::string json = Slurp(out / "diagnosis.json");
   for (const char* key : {"\"effect\"", "\"evidence\"", "\"parameters\"", "\"uncertainty\"", "\"unit\"",

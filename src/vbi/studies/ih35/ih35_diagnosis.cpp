@@ -316,7 +316,8 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
   // point-by-point basis", ch. 9) — reads the force over the whole platform.
   c.push_back(TyreEnvelopingCandidate(m.experiment.tyre_envelope, origin,
                                       "tyre envelope length (the profile averaged over the contact length; "
-                                      "also the contact length of the scale reading)"));
+                                      "also the contact length of the scale reading)",
+                                      OutputUnits(m.experiment.output_units)));
   // Friction on every element: slip force (Coulomb) or envelope (Fancher's leaf law, approached
   // over the rate length beta) = ratio x the element's static wheel load. Both forms are
   // "suspension_friction" (two forms of one effect are not rivals); the leaf form is the one the
@@ -340,7 +341,7 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
                "slip force = ratio x the element's static wheel load",
                {{"ratio", "%", 100, 0.0, 0.15, 0.03}},
                [=](const std::vector<double>& x) { return friction(x[0], 0.0); }});
-  std::vector<CandidateParameter> leaf = LeafFrictionParameters();
+  std::vector<CandidateParameter> leaf = LeafFrictionParameters(OutputUnits(m.experiment.output_units));
   leaf[0].start = 0.05;  // the IH-35 trucks' leaf springs: a middle start
   c.push_back({"suspension_friction",
                "leaf-spring friction (Fancher) on every axle and tandem of every vehicle: envelope "
