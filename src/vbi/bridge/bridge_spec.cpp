@@ -18,6 +18,8 @@ namespace {
 // Upper bound on elements per span: beyond this the dense frequency solves and the
 // consistent-mass FE system grow without improving any result a vehicle can excite.
 constexpr int kMaxElementsPerSpan = 10000;
+// Sections [sections] every may generate (each one adds columns to every run's history).
+constexpr int kMaxGeneratedSections = 1000;
 
 std::string ShowLength(double m) {
   return fmt::format("{:.6g} m ({:.6g} ft)", m, m / unit::kFoot);
@@ -136,10 +138,33 @@ BridgeSpec ReadBridge(const ConfigTable& root) {
     if (auto it = t.OptionalTable("instrument")) g.instrument = ReadGaugeInstrument(*it);
     b.gauges.push_back(g);
   }
+  // Generated sections: the defaults (every support and midspan) unless turned off, and one
+  // every `every` metres; their names are taken before the file's own sections.
+  std::set<std::string> generated;
+  if (auto secs = root.OptionalTable("sections")) {
+    b.default_sections = secs->BoolOr("defaults", true);
+    if (auto every = secs->OptionalQuantity("every", dim::kLength, Check::kPositive)) {
+      if (std::isfinite(L) && std::isfinite(*every) && L / *every > kMaxGeneratedSections)
+        secs->Error("every", fmt::format("gives more than {} sections on a {} deck", kMaxGeneratedSections,
+                                         ShowLength(L)));
+      else
+        b.section_every = *every;
+    }
+  }
+  if (b.default_sections)
+    for (std::size_t k = 0; k <= b.spans.size(); ++k) {
+      generated.insert(k == 0 ? "A1" : k == b.spans.size() ? "A2" : fmt::format("P{}", k));
+      if (k < b.spans.size()) generated.insert(fmt::format("M{}", k + 1));
+    }
+  if (b.section_every > 0 && std::isfinite(L))
+    for (int k = 1; k * b.section_every < L * (1.0 - 1e-12); ++k) generated.insert(fmt::format("S{}", k));
   // Response sections: named (unique among sections and gauges), on the deck.
   for (const ConfigTable& t : root.Tables("section")) {
     const std::string name = t.String("name");
     if (!NameProblem(name).empty()) CheckName(t, "name", name);
+    else if (generated.count(name))
+      t.Error("name", "a default section has this name (A1, M1, P1 ... A2 and the S<k> of "
+                      "[sections] every); choose another or set [sections] defaults = false");
     else if (!names.insert(name).second) t.Error("name", "another gauge or section has this name");
     const double x = t.Quantity("station", dim::kLength, Check::kNonNegative);
     if (std::isfinite(L) && std::isfinite(x) && x > L * (1.0 + 1e-12))

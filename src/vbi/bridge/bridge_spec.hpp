@@ -91,8 +91,13 @@ struct BridgeSpec {
   double cutoff_hz = 0.0;   ///< modal form: keep all modes below this [Hz]; 0 = not given
   std::vector<GaugeSpec> gauges;
   /// `[[section]]` name + station: where moment, shear, deflection and acceleration are
-  /// recovered (bridge/girder_responses.hpp); empty = every support and every midspan.
+  /// recovered (bridge/girder_responses.hpp), besides the default sections and those of
+  /// `section_every` (all of them together: ResponseSectionsOf).
   std::vector<std::pair<std::string, double>> sections;
+  /// `[sections] defaults`: keep every support and every midspan (A1, M1, P1, …, A2) [-].
+  bool default_sections = true;
+  /// `[sections] every`: a section S<k> at every k·every from the deck start [m]; 0 = none.
+  double section_every = 0.0;
   /// Share of each wheel's force carried by the modelled girder [-], 0 < fraction <= 1.
   /// Applied by the coupling (the Structure itself carries whatever force it is given).
   double girder_load_fraction = 1.0;

@@ -47,6 +47,27 @@ std::vector<ResponseSection> DefaultSections(const std::vector<double>& s) {
   return out;
 }
 
+std::vector<ResponseSection> ResponseSectionsOf(const BridgeSpec& spec) {
+  std::vector<ResponseSection> out;
+  const std::vector<double> supports = spec.support_stations();
+  if (spec.default_sections) out = DefaultSections(supports);
+  const double L = spec.length();
+  if (spec.section_every > 0) {
+    const double tol = 1e-9 * L;  // a generated station on a default one is that one
+    for (int k = 1; k * spec.section_every < L - tol; ++k) {
+      const double x = k * spec.section_every;
+      const bool taken = std::any_of(out.begin(), out.end(), [&](const ResponseSection& s) {
+        return std::abs(s.station - x) <= tol;
+      });
+      if (!taken) out.push_back({fmt::format("S{}", k), x});
+    }
+  }
+  for (const auto& [name, x] : spec.sections) out.push_back({name, x});
+  std::stable_sort(out.begin(), out.end(),
+                   [](const ResponseSection& a, const ResponseSection& b) { return a.station < b.station; });
+  return out;
+}
+
 std::unique_ptr<GirderResponses> Structure::Responses(std::vector<ResponseSection>) const {
   return nullptr;  // a structure recovers no section forces unless it says it can
 }

@@ -53,6 +53,10 @@ struct ResponseSection {
 /// The default sections: every support (A1, P1 … P(n−1), A2) and every midspan (M1 … Mn),
 /// in station order.
 std::vector<ResponseSection> DefaultSections(const std::vector<double>& support_stations);
+/// Every section of a bridge file, in station order (at one station: defaults, then S<k>,
+/// then the file's): the defaults (unless `[sections] defaults = false`), a section S<k> at
+/// each k·`[sections] every` that is not already a default's station, and the `[[section]]`s.
+std::vector<ResponseSection> ResponseSectionsOf(const BridgeSpec& spec);
 /// Names of the supports: "A1", "P1", …, "A2".
 std::vector<std::string> SupportNames(int supports);
 

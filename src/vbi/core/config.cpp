@@ -23,6 +23,9 @@ struct NodeOrigin {
   std::string origin;          // "--set", "overlay.toml:4"
   std::string target;          // "vehicle", "vehicle:class_V", "bridge", "experiment"
   std::filesystem::path base;  // folder for relative file paths; empty: the document's
+  // For a table the entry appended to an array of tables: what that means, added to the
+  // message about a key missing from it (a wrong index is the likely mistake).
+  std::string appended;
 };
 
 struct ConfigContext {
@@ -219,7 +222,8 @@ std::optional<std::string> ConfigTable::ValueAt(std::string_view key_path) const
 void ConfigTable::Error(std::string_view key, const std::string& rule) const {
   const toml::node* n = table_->get(key);
   if (const NodeOrigin* o = ctx_->OriginOf(n ? n : table_)) {
-    ctx_->errors.emplace_back(0, OverlayMessage(*o, KeyPath(key), n, rule, ctx_->file));
+    const std::string full = !n && !o->appended.empty() ? rule + "; " + o->appended : rule;
+    ctx_->errors.emplace_back(0, OverlayMessage(*o, KeyPath(key), n, full, ctx_->file));
     return;
   }
   int line = n ? NodeLine(n) : NodeLine(table_);
@@ -612,7 +616,14 @@ std::string ApplyEntry(detail::ConfigContext& ctx, const OverlayEntry& e) {
             return fmt::format("{} is an array of values; a table cannot be appended to it", at);
           a->push_back(toml::table{});
         }
-        Register(ctx, a->back(), o);
+        NodeOrigin appended = o;
+        if (a->back().is_table())
+          appended.appended =
+              idx == 0 ? fmt::format("{} had no entries: {} is a new one (indices are 0-based)", at, here)
+                       : fmt::format("index {} is out of range ({}: 0..{}, indices are 0-based): {} "
+                                     "appends a new entry, which needs every required key",
+                                     idx, at, idx - 1, here);
+        Register(ctx, a->back(), appended);
       }
       n = &(*a)[idx];
       at = here;

@@ -173,6 +173,19 @@ std::string DescribeDim(const Dim& d) {
 }
 
 std::string SiSymbol(const Dim& d) {
+  // The named SI units an engineer reads (N, N/m, N·m²), then the base units of any other.
+  struct Named {
+    Dim d;
+    const char* symbol;
+  };
+  static const Named names[] = {
+      {dim::kForce, "N"},           {dim::kStiffness, "N/m"},          {dim::kDamping, "N·s/m"},
+      {dim::kFlexuralRigidity, "N·m²"}, {dim::kPressure, "Pa"},         {dim::kFrequency, "Hz"},
+      {dim::kVelocity, "m/s"},      {dim::kAcceleration, "m/s²"},      {dim::kMassPerLength, "kg/m"},
+      {dim::kInertia, "kg·m²"},     {dim::kSpatialFrequency, "cycles/m"}, {dim::kDisplacementPsd, "m³"},
+  };
+  for (const auto& n : names)
+    if (n.d == d) return n.symbol;
   std::string s;
   auto add = [&](const char* sym, int e) {
     if (e == 0) return;

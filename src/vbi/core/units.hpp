@@ -52,7 +52,8 @@ Quantity ParseQuantity(std::string_view text);
 /// e.g. "a stiffness (force/length), e.g. \"4000 lbf/in\"".
 std::string DescribeDim(const Dim& d);
 
-/// SI unit symbol of a dimension for output headers ("N/m", "kg", "1").
+/// SI unit symbol of a dimension for messages and the key reference: the named unit when
+/// there is one ("N", "N/m", "N·m²", "Pa", "Hz"), else base units ("kg", "m^4", "1").
 std::string SiSymbol(const Dim& d);
 
 /// Conversion factors for outputs (value_in_unit = si / factor).

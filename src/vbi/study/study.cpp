@@ -259,10 +259,7 @@ StudyModel LoadStudy(const std::filesystem::path& file, const StudyOverrides& o,
     std::optional<std::string> form;
     if (!e.solver.bridge_form.empty()) form = e.solver.bridge_form;
     m.bridge = MakeStructure(m.bridge_spec, form);
-    std::vector<ResponseSection> secs;
-    for (const auto& [name, x] : m.bridge_spec.sections) secs.push_back({name, x});
-    if (secs.empty()) secs = DefaultSections(m.bridge_spec.support_stations());
-    m.responses = m.bridge->Responses(secs);  // null for a structure without section forces
+    m.responses = m.bridge->Responses(ResponseSectionsOf(m.bridge_spec));  // null for a structure without section forces
     std::vector<double> gauge_stations;
     for (const auto& g : m.bridge_spec.gauges) gauge_stations.push_back(g.station);
     m.gauge_influence = std::make_unique<GaugeInfluence>(*m.bridge, gauge_stations);

@@ -15,9 +15,9 @@ namespace {
 constexpr KeyDoc kCorner[] = {
     {"suspension_stiffness", "stiffness (force/length)", "required", "suspension spring rate per side (all leaves of the side)"},
     {"suspension_damping", "string", "required", "per side: a ratio of critical (`\"5 %\"`) or a coefficient (`\"10 lbf*s/in\"`)"},
-    {"tyre_stiffness", "stiffness (force/length)", "required", "tyre radial stiffness per side (every tyre of the side together)"},
-    {"tyre_damping", "string", "required", "per side: a ratio (`\"3 %\"`) or a coefficient"},
-    {"tyres_per_side", "integer", "1", "tyres per wheel position: 1 (single) to 4 (duals: 2); the stiffness is already their sum"},
+    {"tyre_stiffness", "stiffness (force/length)", "required", "radial stiffness of ONE tyre; the side's spring K_t (report 108-1F's Kt) is tyre_stiffness × tyres_per_side"},
+    {"tyre_damping", "string", "required", "per side: a ratio of the side's critical damping (on K_t = tyre_stiffness × tyres_per_side) or the side's coefficient"},
+    {"tyres_per_side", "integer", "1", "tyres at the wheel position: 1 (single) to 4 (duals: 2); multiplies tyre_stiffness (the report's files: 1, the stiffness given per wheel position)"},
 };
 // (then the link laws' tables and keys, from the laws themselves: vehicle/link_law.hpp)
 constexpr KeyDoc kCornerAfterLaws[] = {

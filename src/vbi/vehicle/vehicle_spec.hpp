@@ -45,7 +45,7 @@ struct CornerSpec {
   DampingValue suspension_damping;  ///< per side
   double tyre_stiffness = 0;        ///< k_t per tyre [N/m]
   DampingValue tyre_damping;
-  int tyres_per_side = 1;           ///< tyres of one wheel position (dual = 2): k_t multiplies
+  int tyres_per_side = 1;           ///< tyres of one wheel position (dual = 2): the side's K_t = k_t × this
   /// Nonlinear laws of each suspension spring (side): [axle.friction], [axle.bump_stop]
   std::vector<std::shared_ptr<const LinkLaw>> laws;
   WheelNonuniformity nonuniformity; ///< every wheel of the element: [axle.nonuniformity]

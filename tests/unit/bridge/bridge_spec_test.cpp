@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "vbi/bridge/girder_responses.hpp"
 #include "vbi/core/config.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/units.hpp"
@@ -316,6 +317,49 @@ TEST(bridge_spec, ValidateChecksACodeBuiltInstrument) {
   b.gauges[0].instrument->time_constant = 1e-3;
   b.gauges[0].instrument->damping_ratio = 0.5;
   EXPECT_NO_THROW(ValidateBridge(b));
+}
+
+// ------------------------------------------------------------------ response sections (issue 18)
+
+std::vector<std::string> SectionNames(const std::string& text) {
+  std::vector<std::string> out;
+  for (const ResponseSection& s : ResponseSectionsOf(ParseBridge(text, "test.toml"))) out.push_back(s.name);
+  return out;
+}
+const std::string kTwoSpans = std::string("schema = 1\nkind = \"bridge\"\n[damping]\nratio = \"2 %\"\n") +
+                              "[[span]]\nlength = \"30 m\"\nEI = \"1e10 N*m^2\"\nmass_per_length = \"2500 kg/m\"\n"
+                              "elements = 6\n[[span]]\nlength = \"30 m\"\nEI = \"1e10 N*m^2\"\n"
+                              "mass_per_length = \"2500 kg/m\"\nelements = 6\n";
+
+TEST(bridge_spec, OneSectionKeepsTheDefaultSections) {
+  using V = std::vector<std::string>;
+  EXPECT_EQ(SectionNames(kTwoSpans), (V{"A1", "M1", "P1", "M2", "A2"}));
+  // Before issue 18 one [[section]] dropped every default (supports and midspans).
+  EXPECT_EQ(SectionNames(kTwoSpans + "[[section]]\nname = \"Q\"\nstation = \"20 m\"\n"),
+            (V{"A1", "M1", "Q", "P1", "M2", "A2"}));
+  EXPECT_EQ(SectionNames(kTwoSpans + "[sections]\ndefaults = false\n[[section]]\nname = \"Q\"\nstation = \"20 m\"\n"),
+            (V{"Q"}));
+}
+
+TEST(bridge_spec, ASectionEveryNMetres) {
+  using V = std::vector<std::string>;
+  // Every 10 m on 30 + 30 m: S1 S2 at 10, 20; 30 m is P1 (no S3); S4 S5 at 40, 50.
+  const auto secs = ResponseSectionsOf(ParseBridge(kTwoSpans + "[sections]\nevery = \"10 m\"\n", "t.toml"));
+  std::vector<std::string> names;
+  for (const auto& s : secs) names.push_back(s.name);
+  EXPECT_EQ(names, (V{"A1", "S1", "M1", "S2", "P1", "S4", "M2", "S5", "A2"}));
+  EXPECT_DOUBLE_EQ(secs[7].station, 50.0);
+  // Without the defaults the stations of every k·N inside the deck.
+  EXPECT_EQ(SectionNames(kTwoSpans + "[sections]\ndefaults = false\nevery = \"20 m\"\n"), (V{"S1", "S2"}));
+}
+
+TEST(bridge_spec, ASectionNamedAsADefaultIsALocatedError) {
+  const std::string text = kTwoSpans + "[[section]]\nname = \"M1\"\nstation = \"20 m\"\n";
+  const std::string e = ErrorOf(text);
+  EXPECT_NE(e.find("test.toml:16: section[0].name = \"M1\": a default section has this name"), std::string::npos) << e;
+  EXPECT_EQ(ErrorOf(kTwoSpans + "[sections]\ndefaults = false\n[[section]]\nname = \"M1\"\nstation = \"20 m\"\n"), "");
+  EXPECT_NE(ErrorOf(kTwoSpans + "[sections]\nevery = \"1 mm\"\n").find("sections.every = \"1 mm\": gives more than 1000"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -153,7 +153,7 @@ typo = 1
   const std::vector<std::string> expected = {
       "cfg.toml:1: width: missing; expected a length, e.g. \"50 ft\"",
       "cfg.toml:2: mass = \"4000\": a number needs a unit; expected a mass",
-      "cfg.toml:3: stiffness = \"4000 lbf\": wrong dimension (m*kg*s^-2); expected a stiffness",
+      "cfg.toml:3: stiffness = \"4000 lbf\": wrong dimension (N); expected a stiffness",
       "cfg.toml:4: length = 50: must be a string with a unit: a length",
       "cfg.toml:5: gap = \"-2 ft\": must be > 0",
       "cfg.toml:6: form = \"beam\": must be one of: fe, modal",

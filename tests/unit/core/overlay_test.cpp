@@ -283,6 +283,33 @@ TEST(Overlay, ReaderErrorsAboutOverlayValuesNameTheOrigin) {
   EXPECT_FALSE(Contains(e, "vehicles/truck.toml:"));  // no file line is blamed
 }
 
+TEST(Overlay, AKeyMissingFromAnAppendedTableSaysTheIndexIsOutOfRange) {
+  // Issue 18: --set "bridge.span[3].EI=..." on a three-span bridge said only
+  // "span[3].length: missing"; the likely mistake is the index (0-based: 0..2).
+  constexpr const char* kBridge = "[[span]]\nlength = \"20 m\"\n[[span]]\nlength = \"20 m\"\n"
+                                  "[[span]]\nlength = \"20 m\"\n";
+  ModelOverlay o;
+  o.Set("bridge.span[3].EI", "3e9 N*m^2", "--set");
+  const ConfigDocument doc = ConfigDocument::Parse(kBridge, "bridges/b.toml", o.EntriesFor("bridge"));
+  for (const ConfigTable& s : doc.Root().Tables("span")) {
+    s.Quantity("length", dim::kLength);
+    s.QuantityOr("EI", dim::kFlexuralRigidity, 1.0);
+  }
+  EXPECT_EQ(FinishError(doc),
+            "--set bridge.span[3].length: missing; expected a length, e.g. \"50 ft\"; index 3 is out of "
+            "range (span: 0..2, indices are 0-based): span[3] appends a new entry, which needs every "
+            "required key (applied to bridges/b.toml)");
+  // Appending is still what an index one past the end does: a complete new entry is read.
+  ModelOverlay whole;
+  whole.Set("bridge.span[3].length", "10 m", "--set");
+  const ConfigDocument ok = ConfigDocument::Parse(kBridge, "bridges/b.toml", whole.EntriesFor("bridge"));
+  const auto spans = ok.Root().Tables("span");
+  ASSERT_EQ(spans.size(), 4u);
+  EXPECT_DOUBLE_EQ(spans[3].Quantity("length", dim::kLength), 10.0);
+  for (std::size_t k = 0; k < 3; ++k) spans[k].Quantity("length", dim::kLength);
+  EXPECT_EQ(FinishError(ok), "");
+}
+
 TEST(Overlay, FilePathsResolveFromTheEntrysBase) {
   ScratchDir dir;
   dir.Write("models/a.csv", "x\n");

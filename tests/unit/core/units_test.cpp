@@ -124,7 +124,12 @@ TEST(Units, DescriptionsAndSymbolsForMessagesAndHeaders) {
   EXPECT_EQ(DescribeDim(dim::kStiffness), "a stiffness (force/length), e.g. \"4000 lbf/in\"");
   EXPECT_EQ(DescribeDim(dim::kVelocity), "a speed, e.g. \"30 mph\"");
   EXPECT_TRUE(Contains(DescribeDim(Dim{4, 0, 0}), "L^4 M^0 T^0"));
-  EXPECT_EQ(SiSymbol(dim::kForce), "m*kg*s^-2");
+  // Named SI units, as an engineer writes them (issue 18: `vbi keys` printed force [m*kg*s^-2]).
+  EXPECT_EQ(SiSymbol(dim::kForce), "N");
+  EXPECT_EQ(SiSymbol(dim::kStiffness), "N/m");
+  EXPECT_EQ(SiSymbol(dim::kFlexuralRigidity), "N·m²");
+  EXPECT_EQ(SiSymbol(dim::kDamping), "N·s/m");
+  EXPECT_EQ(SiSymbol(Dim{4, 0, 0}), "m^4");  // no name: base units
   EXPECT_EQ(SiSymbol(dim::kNone), "1");
   EXPECT_EQ(SiSymbol(dim::kMass), "kg");
 }

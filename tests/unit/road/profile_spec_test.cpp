@@ -241,7 +241,7 @@ TEST(road_ReadProfile, ErrorsNameFileLineAndKeyAllAtOnce) {
       "height = \"1 in\"\n";        // 23
   const std::string e = TomlError(text, "exp.toml");
   EXPECT_TRUE(Contains(e, "exp.toml:7: profile[0].feature[0].length = \"12 lbf\": wrong "
-                           "dimension (m*kg*s^-2); expected a length, e.g. \"50 ft\""));
+                           "dimension (N); expected a length, e.g. \"50 ft\""));
   EXPECT_TRUE(Contains(e, "exp.toml:13: profile[0].feature[1].length = \"-12 in\": must be > 0"));
   EXPECT_TRUE(Contains(e, "exp.toml:14: profile[0].feature[1].height = \"0.75\": a number needs "
                            "a unit"));

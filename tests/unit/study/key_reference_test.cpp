@@ -85,6 +85,32 @@ TEST(KeyReference, DocsReferenceIsUpToDate) {
          "  ./build/vbi keys --markdown > docs/reference.md";
 }
 
+// The entry of `kind`/`path` in the registry (empty meaning when there is none).
+KeyDoc Entry(std::string_view kind, std::string_view path) {
+  for (const KeyTable& t : AllKeyTables())
+    for (const KeyDoc& k : t.keys)
+      if (t.kind == kind && k.path == path) return k;
+  ADD_FAILURE() << kind << ": " << path << ": no entry";
+  return {};
+}
+
+// Issue 18: the reference said the opposite of the readers. The readers' behaviour is tested
+// beside them (vehicle_file_test: TyresPerSideMultipliesTheTyreStiffness; fe_girder_test:
+// RayleighDampingHitsTheRatioAtF1AndF3); these are the entries docs/reference.md prints.
+TEST(KeyReference, EntriesSayWhatTheReadersDo) {
+  const KeyDoc kt = Entry("vehicle", "axle[].tyre_stiffness");
+  EXPECT_NE(kt.meaning.find("ONE tyre"), std::string_view::npos) << kt.meaning;
+  EXPECT_EQ(kt.meaning.find("together"), std::string_view::npos) << kt.meaning;
+  const KeyDoc n = Entry("vehicle", "axle[].tyres_per_side");
+  EXPECT_NE(n.meaning.find("multiplies tyre_stiffness"), std::string_view::npos) << n.meaning;
+  EXPECT_EQ(n.meaning.find("already their sum"), std::string_view::npos) << n.meaning;
+  const KeyDoc f = Entry("bridge", "damping.frequencies");
+  EXPECT_EQ(f.default_value, "f1 and f3");
+  // Units as an engineer writes them, not base units (force [m*kg*s^-2]).
+  EXPECT_EQ(DescribeType("force"), "force [N], e.g. \"6360 lbf\"");
+  EXPECT_EQ(DescribeType("stiffness (force/length)"), "stiffness (force/length) [N/m], e.g. \"4000 lbf/in\"");
+}
+
 TEST(KeyReference, Patterns) {
   EXPECT_EQ(KeyPattern("profile[2].feature[10].height"), "profile[].feature[].height");
   EXPECT_EQ(KeyPattern("name"), "name");

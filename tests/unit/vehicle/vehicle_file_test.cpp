@@ -222,7 +222,7 @@ TEST(VehicleFileErrors, WrongDimensionNamesKeyAndBothDimensions) {
   const std::string text = Replace(kBase, R"("4000 lbf/in")", R"("4000 lbf")", 1);
   EXPECT_TRUE(Contains(ErrorOf(text),
                        At(text, R"("4000 lbf")") + R"(axle[1].tyre_stiffness = "4000 lbf": wrong )"
-                       R"(dimension (m*kg*s^-2); expected a stiffness (force/length))"));
+                       R"(dimension (N); expected a stiffness (force/length))"));
 }
 
 TEST(VehicleFileErrors, NegativeMassIsRejected) {
