@@ -4,6 +4,7 @@
 //                           [--overlay OVERLAY.toml]... [--set KEY=VALUE]...
 //   vbi run OVERLAY.toml ...          the experiment the overlay file names, with it applied
 //   vbi modes BRIDGE.toml [--modes N] [--out DIR] [--force]
+//   vbi influence BRIDGE.toml [--out DIR] [--per-element N]   influence lines at every section
 //   vbi vehicle VEHICLE.toml          the assembled vehicle: masses, static loads, frequencies
 //   vbi check FILE.toml... [--overlay F]... [--set K=V]...   reads and validates data files
 //                                     (an overlay file against its experiment), every problem
@@ -41,6 +42,7 @@
 #include "vbi/study/study.hpp"
 #include "vbi/vehicle/vehicle_file.hpp"
 #include "impact_command.hpp"
+#include "influence_command.hpp"
 #include "option_checks.hpp"
 #include "profile_command.hpp"
 
@@ -540,6 +542,7 @@ int main(int argc, char** argv) {
 
   std::string profile_name;
   CLI::App* impact = AddImpactCommand(app);  // its options: impact_command.cpp
+  CLI::App* influence = AddInfluenceCommand(app);  // its options: influence_command.cpp
   CLI::App* profile = app.add_subcommand("profile", "write and plot a road profile, its PSD against the ISO 8608 classes and its IRI");
   profile->add_option("file", file, "experiment file, or a measured-profile CSV")->required()->check(cli::ExistingFile());
   profile->add_option("--profile", profile_name, "profile name (the experiment's [[profile]] name)")
@@ -605,6 +608,7 @@ int main(int argc, char** argv) {
     }
     if (profile->parsed()) return CmdProfile(file, profile_name, out_dir, profile_force);
     if (impact->parsed()) return CmdImpact();
+    if (influence->parsed()) return CmdInfluence();
     if (synth->parsed()) {
       std::string cmd = "vbi";
       for (int i = 1; i < argc; ++i) cmd += std::string(" ") + (std::string(argv[i]).find(' ') != std::string::npos ? "\"" + std::string(argv[i]) + "\"" : argv[i]);

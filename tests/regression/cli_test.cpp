@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -490,6 +491,48 @@ std::vector<std::string> SplitCsvLine(const std::string& line) {
   std::string f;
   while (std::getline(ss, f, ',')) out.push_back(f);
   return out;
+}
+
+// vbi influence on the shipped 30 + 30 m girder: the pier moment's line by hand (three-moment
+// equation, two equal spans: M_B = −P a (L² − a²)/(4 L²), extreme −L/(6√3) = −2.887 m at
+// a = L/√3 = 17.32 m); the CSV in the bridge file's units (SI), the reaction lines sum to 1.
+TEST(Cli, InfluenceWritesLinesThatCheckByHand) {
+  Sandbox s;
+  const CliResult r = s.Run({"influence", (kSource / "bridges/two_span_30m.toml").string(), "--out",
+                             s.out().string(), "--per-element", "16"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(Contains(r.out, "moment     P1"));
+  std::ifstream in(s.out() / "influence.csv");
+  std::string header;
+  ASSERT_TRUE(std::getline(in, header));
+  std::vector<std::string> cols;
+  std::stringstream hs(header);
+  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(cols.begin(), cols.end(), name);
+    EXPECT_NE(it, cols.end()) << name << " not in " << header;
+    return static_cast<std::size_t>(it - cols.begin());
+  };
+  const std::size_t x = col("station_m"), mp = col("P1_moment_kNm_per_kN"), d1 = col("M1_defl_mm_per_kN");
+  const std::size_t ra = col("A1_reaction"), rp = col("P1_reaction"), rb = col("A2_reaction");
+  double least = 0, worst = 0, sum_err = 0;
+  int rows = 0;
+  for (std::string line; std::getline(in, line); ++rows) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
+    const double L = 30, a = v[x] <= L ? v[x] : 2 * L - v[x];
+    worst = std::max(worst, std::abs(v[mp] + a * (L * L - a * a) / (4 * L * L)));
+    least = std::min(least, v[mp]);
+    sum_err = std::max(sum_err, std::abs(v[ra] + v[rp] + v[rb] - 1.0));
+    if (v[x] <= 30) EXPECT_GE(v[d1], -1e-9);  // a force anywhere on span 1 deflects its midspan down,
+    else EXPECT_LE(v[d1], 1e-9);              // on span 2 it lifts it
+  }
+  EXPECT_EQ(rows, 24 * 16 + 1);
+  EXPECT_LT(worst, 1e-6);  // CSV precision (8 significant digits)
+  EXPECT_NEAR(least, -30 / (6 * std::sqrt(3.0)), 2e-3);
+  EXPECT_LT(sum_err, 1e-6);
+  EXPECT_TRUE(fs::exists(s.out() / "influence.gp"));
 }
 
 TEST(Cli, ModesPrintsTheFirstFrequencyAndWritesCsvs) {
@@ -1247,6 +1290,7 @@ std::map<std::string, Walked> Bases(const Sandbox& s) {
   return {
       {"run", {{exp}, {{"--run", "N_30mph_coupled"}, {"--out", theirs}}}},
       {"modes", {{bridge}, {{"--out", theirs}}}},
+      {"influence", {{bridge}, {{"--out", theirs}}}},
       {"vehicle", {{truck}, {}}},
       {"keys", {{}, {}}},
       {"check", {{exp}, {}}},
@@ -1315,8 +1359,8 @@ TEST_P(CliEveryOption, BadValuesExitTwoNamingTheOption) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Commands, CliEveryOption,
-                         ::testing::Values("run", "modes", "vehicle", "keys", "check", "bench", "diagnose",
-                                           "synthesize", "impact", "profile"));
+                         ::testing::Values("run", "modes", "influence", "vehicle", "keys", "check", "bench",
+                                           "diagnose", "synthesize", "impact", "profile"));
 
 TEST(CliEveryCommand, EveryCommandIsWalked) {
   Sandbox s;

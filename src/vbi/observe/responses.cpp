@@ -136,8 +136,14 @@ ResponseMetrics ComputeResponseMetrics(const Crossing& c, const TimeHistory& h) 
   ResponseMetrics m;
   for (const Track& t : tr) {
     ResponsePeak p{t.response, t.location, ResponseQuantity(t.response)};
+    p.station = t.kind == 4 ? rec.support_stations()[t.index] : locs[t.index].station;
+    p.dynamic_max = t.dmax;
+    p.dynamic_min = t.dmin;
+    p.static_max = t.kind < 0 ? 0.0 : t.smax;
+    p.static_min = t.kind < 0 ? 0.0 : t.smin;
     if (h.nrows() == 0) {
       p.peak_dynamic = p.peak_static = p.daf = kNaN;
+      p.dynamic_max = p.dynamic_min = p.static_max = p.static_min = kNaN;
     } else if (t.kind < 0) {
       p.peak_dynamic = std::abs(t.dmin) > std::abs(t.dmax) ? t.dmin : t.dmax;
       p.peak_static = 0;

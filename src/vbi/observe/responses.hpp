@@ -25,6 +25,10 @@ struct ResponsePeak {
   double peak_dynamic = 0;    ///< signed peak of the run, in the governing sense
   double peak_static = 0;     ///< signed peak of the static crawl (0 for acceleration)
   double daf = 0;             ///< |peak_dynamic| / |peak_static| in the governing sense (NaN if no static)
+  /// The envelope: largest and smallest value of the run and of its static crawl (signed;
+  /// NaN for a run without rows; the static ones 0 for acceleration).
+  double dynamic_max = 0, dynamic_min = 0, static_max = 0, static_min = 0;
+  double station = 0;         ///< deck station of the location [m]
 };
 
 struct ResponseMetrics {

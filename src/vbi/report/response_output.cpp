@@ -9,6 +9,7 @@
 
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
+#include "vbi/report/envelope_output.hpp"
 
 namespace vbi {
 namespace {
@@ -118,7 +119,7 @@ std::string WriteResponseOutputs(const StudyModel& m, const std::vector<RunOutco
       "location (docs/bridge_responses.md).\n\n";
   if (plots && note.empty()) md += "![DAF vs speed](plots/daf_vs_speed.svg)\n\n";
   else if (plots) md += "DAF plot not drawn: " + note + "\n\n";
-  return md;
+  return md + WriteEnvelopes(m, runs, out, plots);
 }
 
 }  // namespace vbi
