@@ -47,6 +47,10 @@ void Crossing::Validate() const {
           TyreStation(i, 0.0) / unit::kFoot, bridge_start / unit::kFoot));
   if (!(load_fraction > 0 && load_fraction <= 1))
     throw InputError(fmt::format("girder load fraction {}: must be in (0, 1]", load_fraction));
+  if (!tyre_load_fraction.empty() && tyre_load_fraction.size() != static_cast<std::size_t>(vehicle->ntyres()))
+    throw InputError(fmt::format("{} tyre load fractions for {} tyres", tyre_load_fraction.size(), vehicle->ntyres()));
+  for (double a : tyre_load_fraction)
+    if (!(a > 0 && a <= 1)) throw InputError(fmt::format("tyre load fraction {}: must be in (0, 1]", a));
   for (double g : gauge_stations)
     if (g < 0 || g > bridge->length())
       throw InputError(fmt::format("gauge station {:.2f} ft is off the deck (0 to {:.2f} ft)",
@@ -200,7 +204,7 @@ void CrossingRecorder::Record(double t, const Eigen::VectorXd& P, const Eigen::V
   for (int i = 0; i < P.size(); ++i) {
     const double x = c_.TyreStation(i, t) - c_.bridge_start;
     if (!contact::OnDeck(x, deck)) continue;
-    loads_.push_back({x, c_.load_fraction * contact::GirderForce(c_.coupling, P(i), Ps_(i))});
+    loads_.push_back({x, c_.LoadFraction(i) * contact::GirderForce(c_.coupling, P(i), Ps_(i))});
   }
   gauge_resp_->Dynamic(w, wdot, wddot, loads_, svals_);
   const std::size_t ng = c_.gauge_names.size();

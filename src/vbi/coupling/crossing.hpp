@@ -46,6 +46,9 @@ struct Crossing {
   double bridge_start = 0;    ///< s_b: station of the deck's start [m]
   double duration = 0;        ///< simulated time [s]
   double load_fraction = 1;   ///< α: share of each tyre force carried by the girder [-]
+  /// Per tyre, its own α (vehicles in lanes on a line girder: each lane's share); empty = every
+  /// tyre `load_fraction`. Read through LoadFraction(i).
+  std::vector<double> tyre_load_fraction;
   Coupling coupling = Coupling::kCoupled;
   std::vector<std::string> gauge_names;
   std::vector<double> gauge_stations;  ///< deck stations of the gauges [m from deck start]
@@ -60,6 +63,10 @@ struct Crossing {
   /// the left of the direction of travel]; a tyre is at lateral_offset + its vehicle y.
   double lateral_offset = 0;
 
+  /// α of tyre i [-]: tyre_load_fraction[i] when given, else load_fraction.
+  double LoadFraction(int i) const {
+    return tyre_load_fraction.empty() ? load_fraction : tyre_load_fraction[static_cast<std::size_t>(i)];
+  }
   /// Station of tyre i at time t [m].
   double TyreStation(int i, double t) const;
   /// Lateral offset of tyre i on the deck [m] (the Structure's y).

@@ -53,7 +53,7 @@ class CrossingOde : public OdeSystem {
     for (int i = 0; i < nt_; ++i) {
       if (!contact::OnDeck(c_.TyreStation(i, t) - c_.bridge_start, L)) continue;
       const ShapeRow& r = rows_[static_cast<std::size_t>(i)];  // filled by TyreForces at t
-      const double F = c_.load_fraction * contact::GirderForce(c_.coupling, P_(i), Ps_(i));
+      const double F = c_.LoadFraction(i) * contact::GirderForce(c_.coupling, P_(i), Ps_(i));
       for (int k = 0; k < r.size(); ++k) fb_(r.idx(k)) += r.N(k) * F;
     }
     fb_ -= br_.C() * wd;

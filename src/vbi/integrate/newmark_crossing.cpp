@@ -117,18 +117,21 @@ class StructureStepper {
 // where a left/right pair is one point).
 struct LoadPoints {
   std::vector<double> x, y;  // per point: vehicle station, deck offset (0 when it does not matter)
+  std::vector<double> alpha; // per point: the girder's share of its tyres' forces
   std::vector<int> of;       // per tyre: its point
   explicit LoadPoints(const Crossing& c) {
     const bool across = c.bridge->varies_across();
     for (int i = 0; i < c.vehicle->ntyres(); ++i) {
       const double xi = c.vehicle->tyres()[static_cast<std::size_t>(i)].point.x;
       const double yi = across ? c.TyreOffset(i) : 0.0;
+      const double ai = c.LoadFraction(i);
       std::size_t p = 0;
-      while (p < x.size() && !(x[p] == xi && y[p] == yi)) ++p;
+      while (p < x.size() && !(x[p] == xi && y[p] == yi && alpha[p] == ai)) ++p;
       of.push_back(static_cast<int>(p));
       if (p == x.size()) {
         x.push_back(xi);
         y.push_back(yi);
+        alpha.push_back(ai);
       }
     }
   }
@@ -223,7 +226,8 @@ TimeHistory RunNewmark(const Crossing& c, const NewmarkOptions& opt, RunSummary*
     for (int j = 0; j < nt; ++j)
       A_off(i, j) = (i == j ? 1.0 : 0.0) + et(i) * Hv(i, j);
   const Eigen::MatrixXd A_off_inv = A_off.partialPivLu().inverse();
-  const double V = c.speed, alpha = c.load_fraction;
+  const double V = c.speed;
+  const std::vector<double>& alpha = points.alpha;  // the girder's share at each point
   const double L = br.length();
 
   // Nonlinear link laws (friction, leaf hysteresis, bump stops) and non-uniform wheels.
@@ -298,8 +302,8 @@ TimeHistory RunNewmark(const Crossing& c, const NewmarkOptions& opt, RunSummary*
         for (int q = 0; q < np; ++q) {
           const auto pu = static_cast<std::size_t>(p), qu = static_cast<std::size_t>(q);
           const bool both = pon[pu] && pon[qu];
-          PH(p, q) = both ? alpha * bridge.Dot(rows[pu], resp[qu], rows[pu].N) : 0.0;
-          PHs(p, q) = both ? alpha * bridge.Dot(rows[pu], resp[qu], rows[pu].dN) : 0.0;
+          PH(p, q) = both ? alpha[qu] * bridge.Dot(rows[pu], resp[qu], rows[pu].N) : 0.0;
+          PHs(p, q) = both ? alpha[qu] * bridge.Dot(rows[pu], resp[qu], rows[pu].dN) : 0.0;
         }
     }
     bool all_down = true, deck = false;
@@ -410,7 +414,7 @@ TimeHistory RunNewmark(const Crossing& c, const NewmarkOptions& opt, RunSummary*
     for (int i = 0; i < nt; ++i)
       pF(point_of[static_cast<std::size_t>(i)]) += contact::GirderForce(c.coupling, P(i), Ps(i));
     for (int p = 0; p < np; ++p)
-      if (pon[static_cast<std::size_t>(p)]) bridge.AddForce(resp[static_cast<std::size_t>(p)], alpha * pF(p));
+      if (pon[static_cast<std::size_t>(p)]) bridge.AddForce(resp[static_cast<std::size_t>(p)], alpha[static_cast<std::size_t>(p)] * pF(p));
     if (girder_moving) bridge.Finish();
     for (int i = 0; i < nt; ++i) sum.peak_force_ratio = std::max(sum.peak_force_ratio, P(i) / Ps(i));
     if ((n % 64 == 0 || n == nsteps) && (!u.allFinite() || !bridge.w().allFinite()))

@@ -113,7 +113,7 @@ ResponseMetrics ComputeResponseMetrics(const Crossing& c, const TimeHistory& h) 
     loads.clear();
     for (int i = 0; i < c.vehicle->ntyres(); ++i) {
       const double x = front - c.vehicle->tyres()[static_cast<std::size_t>(i)].point.x - c.bridge_start;
-      if (contact::OnDeck(x, L)) loads.push_back({x, c.load_fraction * Ps(i)});
+      if (contact::OnDeck(x, L)) loads.push_back({x, c.LoadFraction(i) * Ps(i)});
     }
     rec.Static(loads, sv);
     for (Track& t : tr) {

@@ -45,7 +45,7 @@ std::vector<double> StaticCrawl::Deflections(double front) const {
     const double x = front - c_.vehicle->tyres()[static_cast<std::size_t>(i)].point.x - c_.bridge_start;
     if (!(x > 0 && x < L)) continue;
     c_.bridge->Shape(x, c_.TyreOffset(i), r);
-    for (std::size_t g = 0; g < out.size(); ++g) out[g] += c_.load_fraction * Ps_(i) * influence_->At(g, r);
+    for (std::size_t g = 0; g < out.size(); ++g) out[g] += c_.LoadFraction(i) * Ps_(i) * influence_->At(g, r);
   }
   return out;
 }

@@ -35,7 +35,31 @@ ExperimentSpec Read(const ConfigDocument& doc) {
   e.description = root.StringOr("description", "");
   ReadEstimates(root);  // [[estimate]]: checked here, listed by the report
   if (root.Has("bridge")) e.bridge_file = root.Path("bridge");
-  e.vehicle_file = root.Path("vehicle");
+  // Traffic: several vehicles in every run (lanes side by side, convoys one behind another).
+  const std::vector<ConfigTable> traffic = root.Tables("traffic");
+  for (std::size_t k = 0; k < traffic.size(); ++k) {
+    const ConfigTable& t = traffic[k];
+    TrafficSpec v;
+    v.name = t.StringOr("name", fmt::format("T{}", k + 1));
+    if (t.Has("name")) CheckName(t, "name", v.name);
+    for (const TrafficSpec& o : e.traffic)
+      if (o.name == v.name) t.Error("name", "another [[traffic]] entry has this name");
+    v.vehicle = t.Path("vehicle");
+    v.lane_offset = t.QuantityOr("lane_offset", dim::kLength, 0.0);
+    if (t.Has("load_fraction")) {
+      v.load_fraction = t.Quantity("load_fraction", dim::kNone, Check::kPositive);
+      if (v.load_fraction > 1.0) t.Error("load_fraction", "must be <= 100 % (share of each wheel force)");
+    }
+    if (t.Has("position") && t.Has("gap")) t.Error("gap", "give either position or gap, not both");
+    if (k == 0 && t.Has("gap")) t.Error("gap", "the first [[traffic]] entry leads: it has no vehicle ahead");
+    if (t.Has("gap")) v.gap = t.Quantity("gap", dim::kLength, Check::kNonNegative);
+    else v.position = t.QuantityOr("position", dim::kLength, 0.0, Check::kNonNegative);
+    if (k == 0 && v.position != 0.0)
+      t.Error("position", "the first [[traffic]] entry is the reference (position 0): put the others behind it");
+    e.traffic.push_back(v);
+  }
+  if (!e.traffic.empty() && !root.Has("vehicle")) e.vehicle_file = e.traffic.front().vehicle;
+  else e.vehicle_file = root.Path("vehicle");
 
   ConfigTable route = root.Table("route");
   if (e.has_bridge()) {
@@ -152,6 +176,8 @@ ExperimentSpec Read(const ConfigDocument& doc) {
     if (t.Has("integrator")) integ = t.Choice("integrator", {"newmark", "cvode"});
     std::filesystem::path vehicle;
     if (t.Has("vehicle")) vehicle = t.Path("vehicle");
+    if (t.Has("vehicle") && !e.traffic.empty())
+      t.Error("vehicle", "the runs carry the [[traffic]] vehicles; a run cannot name its own");
     const double ktf = t.NumberOr("tyre_stiffness_factor", 1.0);
     if (!(ktf > 0)) t.Error("tyre_stiffness_factor", "must be > 0");
     const std::vector<std::string> typed = t.WrittenStrings("speed");
@@ -166,6 +192,8 @@ ExperimentSpec Read(const ConfigDocument& doc) {
     std::vector<std::string> couplings = t.StringArray("couplings");
     // Vehicles of the sweep (files relative to the experiment); default: the experiment's.
     std::vector<std::filesystem::path> vehicles = t.PathArray("vehicles");
+    if (!vehicles.empty() && !e.traffic.empty())
+      t.Error("vehicles", "the runs carry the [[traffic]] vehicles; a sweep cannot add its own");
     if (vehicles.empty()) vehicles.push_back({});
     // Tyre stiffness factor per speed (ch. 9: 4000 lbf/in up to 30 mph, 4500 at 60 mph):
     // pairs of speeds and factors, linear between, constant outside.

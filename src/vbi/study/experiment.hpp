@@ -4,6 +4,7 @@
 // as a whole; the files it names are loaded by the runner.
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -86,11 +87,30 @@ struct SweepSpec {
   std::vector<double> tyre_stiffness_factors;  ///< [-], one per speed
 };
 
+/// One vehicle of the traffic every run carries (`[[traffic]]`: vehicles in lanes and convoys,
+/// crossing together at the run's speed; vehicle/vehicle_group.hpp).
+struct TrafficSpec {
+  std::string name;               ///< prefix of its tyre and body names ("T2" → tyre T2_1R)
+  std::filesystem::path vehicle;  ///< its vehicle file
+  double lane_offset = 0;         ///< lateral offset of its centreline from the girder's line [m, + left]
+  /// The girder's share of its wheel forces [-] (a lane's on a line girder); NaN: the bridge
+  /// file's girder_load_fraction.
+  double load_fraction = NAN;
+  /// Its first axle's distance behind the first entry's first axle at the start [m]; NaN when
+  /// `gap` gives it.
+  double position = NAN;
+  /// Clear distance from the previous entry's last axle to its first axle [m]; NaN: not given.
+  double gap = NAN;
+};
+
 struct ExperimentSpec {
   std::filesystem::path file;
   std::string name, description;
   std::filesystem::path bridge_file;  ///< empty: no bridge (a pavement experiment)
   std::filesystem::path vehicle_file;  ///< the default vehicle of the runs
+  /// `[[traffic]]`: when given, every run carries these vehicles together (vehicle_file is the
+  /// first one's unless `vehicle` is given too).
+  std::vector<TrafficSpec> traffic;
   double approach_length = 0;  ///< station of the deck start [m]; the first axle starts at 0
   double route_length = 0;     ///< no bridge: the last axle runs past this station [m]
   double tyre_envelope = 0;    ///< tyre contact length for profile averaging [m]

@@ -22,6 +22,7 @@
 #include "vbi/core/parallel.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/integrate/cvode_crossing.hpp"
+#include "vbi/vehicle/vehicle_group.hpp"
 #include "vbi/vehicle/vehicle_file.hpp"
 
 namespace vbi {
@@ -282,6 +283,36 @@ StudyModel LoadStudy(const std::filesystem::path& file, const StudyOverrides& o,
   m.vehicle = std::make_unique<VehicleModel>(vehicle(e.vehicle_file));
   // Every vehicle file of the experiment is read (and recorded), also those of runs --run leaves out.
   for (const auto& r : all_runs) vehicle(r.vehicle);
+  if (!e.traffic.empty()) {
+    // [[traffic]]: every run carries the group of its vehicles (vehicle/vehicle_group.hpp).
+    std::vector<PlacedVehicle> members;
+    std::vector<std::string> names;
+    double previous_end = 0;  // the previous entry's last axle, behind the reference [m]
+    for (std::size_t k = 0; k < e.traffic.size(); ++k) {
+      const TrafficSpec& t = e.traffic[k];
+      const VehicleModel& v = vehicle(t.vehicle);
+      const double behind = std::isnan(t.position) ? previous_end + t.gap : t.position;
+      for (std::size_t j = 0; j < members.size(); ++j)  // one lane: no two vehicles on one spot
+        if (std::abs(members[j].offset - t.lane_offset) < 1e-9 &&
+            behind <= members[j].behind + AxleSpread(*members[j].vehicle) &&
+            members[j].behind <= behind + AxleSpread(v))
+          throw InputError(fmt::format(
+              "{}: traffic[{}] ({}): its axles ({:.2f} to {:.2f} m behind the lead) overlap those of "
+              "traffic[{}] ({}) in the same lane (lane_offset {:.2f} m); put it behind with position or "
+              "gap, or in another lane",
+              file.string(), k, t.name, behind, behind + AxleSpread(v), j, e.traffic[j].name,
+              members[j].behind, t.lane_offset));
+      members.push_back({&v, t.name + "_", behind, t.lane_offset});
+      names.push_back(t.name + ":" + v.name());
+      previous_end = behind + AxleSpread(v);
+      const double alpha = std::isnan(t.load_fraction) ? m.bridge_spec.girder_load_fraction : t.load_fraction;
+      m.tyre_load_fraction.insert(m.tyre_load_fraction.end(), static_cast<std::size_t>(v.ntyres()), alpha);
+    }
+    m.vehicle = std::make_unique<VehicleModel>(GroupVehicles(members, fmt::format("{}", fmt::join(names, "+"))));
+    for (const auto& r : e.runs)
+      m.vehicles.try_emplace(std::make_pair(r.vehicle.string(), r.tyre_stiffness_factor),
+                             std::make_unique<VehicleModel>(m.vehicle->WithTyreStiffnessFactor(r.tyre_stiffness_factor)));
+  }
   for (const auto& r : e.runs) {
     const auto key = std::make_pair(r.vehicle.string(), r.tyre_stiffness_factor);
     if (m.vehicles.count(key)) continue;
@@ -366,6 +397,7 @@ Crossing MakeCrossing(const StudyModel& m, const RunSpec& r) {
   const double t_exit = (end + x_last - c.front_start) / r.speed;
   c.duration = t_exit + m.experiment.solver.free_vibration;
   c.load_fraction = m.bridge_spec.girder_load_fraction;
+  c.tyre_load_fraction = m.tyre_load_fraction;
   c.coupling = r.coupling;
   for (const auto& g : m.bridge_spec.gauges) {
     c.gauge_names.push_back(g.name);

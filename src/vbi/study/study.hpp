@@ -47,6 +47,9 @@ struct StudyModel {
   const VehicleModel& VehicleOf(const RunSpec& r) const;
   /// True when every run uses the default vehicle unchanged.
   bool single_vehicle() const;
+  /// `[[traffic]]`: per tyre of the group every run carries, the girder's share of its force
+  /// (each entry's load_fraction, else the bridge's); empty without traffic.
+  std::vector<double> tyre_load_fraction;
   /// Per profile name: left and right wheel paths (enveloped).
   std::map<std::string, std::pair<RoadProfile, RoadProfile>> paths;
   std::vector<double> bridge_frequencies_hz;  ///< lowest natural frequencies of the girder
