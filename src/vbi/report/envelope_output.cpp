@@ -75,6 +75,13 @@ std::string WriteEnvelopes(const StudyModel& m, const std::vector<RunOutcome>& r
        << u.Symbol(OutQty::kStation) << "]'\n";
     for (const char* resp : kEnvelopeResponses) {
       std::vector<std::pair<std::string, Hull>> list = hulls[resp];
+      // Zero where the girder's statics make it zero (a support's deflection, an end's
+      // moment), so that a line through few sections is not drawn as if it went on.
+      const std::vector<double>& sup = m.responses->support_stations();
+      const std::string r(resp);
+      for (std::size_t k = 0; k < sup.size(); ++k)
+        if (r == "deflection" || (r == "moment" && (k == 0 || k + 1 == sup.size())))
+          list.push_back({"", Hull{sup[k], 0, 0, 0, 0}});
       std::stable_sort(list.begin(), list.end(),
                        [](const auto& a, const auto& b) { return a.second.station < b.second.station; });
       const OutQty q = ResponseQuantity(resp);
@@ -89,7 +96,8 @@ std::string WriteEnvelopes(const StudyModel& m, const std::vector<RunOutcome>& r
                                : std::string(resp) == "reaction" ? " (up +)"
                                                                  : "";
       gp << "set title '" << resp << "'\nset ylabel '" << resp << " [" << u.Symbol(q) << "]" << sign << "'\n";
-      const char* style = std::string(resp) == "reaction" ? "points pt 7 ps 0.8" : "lines";
+      const char* style = r == "reaction" ? "points pt 7 ps 0.8" : "lines";
+      if (r == "reaction") gp << "set offsets graph 0.04, graph 0.04, graph 0.06, graph 0.06\n";  // no point on the frame
       gp << "plot $" << resp << " using 1:4 with " << style << " lw 2 lc rgb '#c0392b' title 'dynamic max', "
          << "$" << resp << " using 1:5 with " << style << " lw 2 lc rgb '#2471a3' title 'dynamic min', "
          << "$" << resp << " using 1:2 with " << style << " lw 1 dt 2 lc rgb '#7b241c' title 'static max', "

@@ -10,6 +10,7 @@
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
 #include "vbi/report/envelope_output.hpp"
+#include "vbi/report/plot_style.hpp"
 
 namespace vbi {
 namespace {
@@ -65,8 +66,12 @@ std::string WriteResponseOutputs(const StudyModel& m, const std::vector<RunOutco
                           N6(p.daf - 1));
       }
   }
-  // Governing DAF vs speed, one line per vehicle/profile/coupling.
-  std::map<std::string, std::vector<const RunOutcome*>> groups;
+  // Governing DAF vs speed, one line per vehicle/profile/coupling, in natural order
+  // (step_5mm before step_40mm), each its own colour and dash pattern (plot_style.hpp).
+  struct Natural {
+    bool operator()(const std::string& a, const std::string& b) const { return NaturalLess(a, b); }
+  };
+  std::map<std::string, std::vector<const RunOutcome*>, Natural> groups;
   for (const auto& r : runs)
     groups[fmt::format("{} {} {}", m.VehicleOf(r.spec).name(), r.spec.profile, ToString(r.spec.coupling))]
         .push_back(&r);
@@ -75,9 +80,9 @@ std::string WriteResponseOutputs(const StudyModel& m, const std::vector<RunOutco
     const auto dir = out.File("plots/x").parent_path();
     std::ofstream gp(dir / "daf_vs_speed.gp");
     gp << "# daf_vs_speed.gp — written by vbi run; run: gnuplot daf_vs_speed.gp\n"
-          "set terminal svg size 1100,800 dynamic font 'sans,11'\nset output 'daf_vs_speed.svg'\n"
-          "set multiplot layout 2,2 title 'dynamic amplification (peak / static crawl) at the "
-          "governing section'\nset grid\nset key outside right font ',8'\n"
+          "set terminal svg size 1250,800 dynamic font 'sans,11'\nset output 'daf_vs_speed.svg'\n"
+          "set multiplot layout 2,2 margins 0.07,0.70,0.08,0.9 spacing 0.09,0.12 title 'dynamic "
+          "amplification (peak / static crawl) at the governing section'\nset grid\n"
           "set xlabel 'speed [" << u.Symbol(OutQty::kSpeed) << "]'\n";
     int k = 0;
     for (const auto& [g, rs] : groups) {
@@ -96,13 +101,24 @@ std::string WriteResponseOutputs(const StudyModel& m, const std::vector<RunOutco
       gp << "EOD\n";
     }
     for (std::size_t j = 0; j < kDafResponses.size(); ++j) {
-      gp << "set title '" << kDafResponses[j] << "'\nset ylabel 'DAF [-]'\n";
-      if (j != 1) gp << "unset key\n"; else gp << "set key outside right font ',8'\n";
+      // A DAF axis of at least 0.95 to 1.05: a 0.3 % spread is not drawn as a slope.
+      double lo = INFINITY, hi = -INFINITY;
+      for (const auto& r : runs)
+        if (const ResponsePeak* p = r.responses.Governing(kDafResponses[j]); p && std::isfinite(p->daf)) {
+          lo = std::min(lo, p->daf);
+          hi = std::max(hi, p->daf);
+        }
+      const auto [y0, y1] = DafAxisRange(lo, hi);
+      gp << "set title '" << kDafResponses[j] << "'\nset ylabel 'DAF [-]'\n"
+         << fmt::format("set yrange [{:.4g}:{:.4g}]\n", y0, y1);
+      // One legend, right of the four panels (it never covers a curve).
+      if (j == 0) gp << "set key outside right top font ',8' samplen 3\n";  // the page's right margin
+      else gp << "unset key\n";
       gp << "plot ";
       int i = 0;
       for (const auto& [g, rs] : groups) {
-        gp << (i ? ", " : "") << "$G" << i << " using 1:" << j + 2 << " with linespoints title \""
-           << GnuplotText(g) << "\"";
+        gp << (i ? ", " : "") << "$G" << i << " using 1:" << j + 2 << " with linespoints " << SeriesStyle(i)
+           << " pt " << 1 + i % 13 << " title \"" << GnuplotText(g) << "\"";
         ++i;
       }
       gp << "\n";
