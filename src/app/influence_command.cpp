@@ -4,12 +4,15 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "vbi/bridge/bridge_spec.hpp"
 #include "vbi/core/config.hpp"
+#include "vbi/core/error.hpp"
+#include "vbi/core/overlay.hpp"
 #include "vbi/core/output.hpp"
 #include "vbi/core/output_units.hpp"
 #include "vbi/observe/influence_output.hpp"
@@ -19,6 +22,7 @@ namespace vbi {
 namespace {
 struct Args {
   std::string bridge, out, units;
+  std::vector<std::string> sets;
   int per_element = 8;
   bool force = false;
 };
@@ -39,6 +43,7 @@ CLI::App* AddInfluenceCommand(CLI::App& app) {
       ->check(cli::Integer(1, 1000, "load stations per element"));
   c->add_option("--units", a.units, "unit system of the CSV, the table and the plot: si or us (default: the bridge file's)")
       ->check(CLI::IsMember({"si", "us"}));
+  c->add_option("--set", a.sets, "change a value of the bridge in memory, e.g. --set \"bridge.sections.every=2 m\" (repeatable)");
   c->add_flag("--force", a.force, "overwrite an existing output folder");
   return c;
 }
@@ -46,7 +51,15 @@ CLI::App* AddInfluenceCommand(CLI::App& app) {
 // A query like `vbi modes`: without --out it replaces its own previous answer.
 int CmdInfluence() {
   Args a = A();
-  const BridgeSpec spec = LoadBridgeFile(a.bridge);
+  // --set: bridge. entries only (there is no experiment or vehicle here), checked as file values.
+  ModelOverlay overlay;
+  for (const std::string& s : a.sets) SetFromCommandLine(overlay, s);
+  for (const OverlayEntry& e : overlay.entries())
+    if (e.target != "bridge")
+      throw InputError(fmt::format("{}: vbi influence reads a bridge only: its keys start with bridge.", e.Describe()));
+  ConfigDocument doc = ConfigDocument::Load(a.bridge, overlay.EntriesFor("bridge"));
+  const BridgeSpec spec = ReadBridge(doc.Root());
+  doc.Finish();
   const UnitSystem system =
       ParseUnitSystem(a.units).value_or(DetectUnitSystem(ConfigDocument::Load(a.bridge)));
   if (a.out.empty()) {
