@@ -10,13 +10,13 @@
 #include <fmt/format.h>
 
 #include "vbi/bridge/bridge_spec.hpp"
+#include "vbi/commandline/option_checks.hpp"
 #include "vbi/core/config.hpp"
 #include "vbi/core/error.hpp"
 #include "vbi/core/overlay.hpp"
 #include "vbi/core/output.hpp"
 #include "vbi/core/output_units.hpp"
 #include "vbi/observe/influence_output.hpp"
-#include "option_checks.hpp"
 
 namespace vbi {
 namespace {
