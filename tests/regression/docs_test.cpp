@@ -1,8 +1,10 @@
-// docs_test.cpp — the shipped Markdown documents are readable: every table is one block that
-// starts with a header row and its separator (issue 18: bridges/README.md's table was cut in
-// two by a paragraph, and its second half rendered as plain text).
+// docs_test.cpp — the shipped Markdown documents are readable and whole: every table is one block that
+// starts with a header row and its separator, and every docs/<name>.md a file names exists
+// (issue 18: bridges/README.md's table was cut in two by a paragraph; impact.md linked to a
+// docs/impact.md that never existed).
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -75,6 +77,26 @@ TEST(Docs, EveryTableIsWhole) {
     ASSERT_TRUE(in) << f;
     for (const std::string& p : TableProblems(in)) ADD_FAILURE() << f.string() << ":" << p;
   }
+}
+
+// Every `docs/<name>.md` the sources, the documents and the data files name exists (issue 18:
+// vbi impact's report linked to a docs/impact.md that never existed).
+TEST(Docs, EveryDocumentNamedExists) {
+  const fs::path root = VBI_SOURCE_DIR;
+  static const std::regex named(R"(docs/[A-Za-z0-9_]+\.md)");
+  int names = 0;
+  for (const char* dir : {"src", "docs", "bridges", "vehicles", "experiments"})
+    for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
+      const std::string ext = e.path().extension().string();
+      if (!e.is_regular_file() || (ext != ".cpp" && ext != ".hpp" && ext != ".md" && ext != ".toml")) continue;
+      std::ifstream in(e.path());
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      for (auto it = std::sregex_iterator(text.begin(), text.end(), named); it != std::sregex_iterator(); ++it) {
+        ++names;
+        EXPECT_TRUE(fs::exists(root / it->str())) << e.path().string() << " names " << it->str() << ", which does not exist";
+      }
+    }
+  EXPECT_GT(names, 50);  // the scan reads what it should
 }
 
 }  // namespace

@@ -66,6 +66,67 @@ TEST(Impact, QuantileType7) {
   EXPECT_DOUBLE_EQ(Quantile({2}, 0.95), 2.0);
 }
 
+// The p95's distribution-free interval, ranks by hand from Binomial(n, 0.95) (a 2.5 % tail each
+// side): n = 20: l = 17, no upper rank (0.95^20 = 0.36 > 0.025: "p95" is about the largest);
+// n = 100: l = 90 (P(B <= 89) = 0.0115, P(B <= 90) = 0.0282), u = 100 (P(B >= 99) = 0.037,
+// P(B = 100) = 0.0059).
+TEST(Impact, QuantileConfidenceFromOrderStatistics) {
+  std::vector<double> v20, v100;
+  for (int k = 1; k <= 20; ++k) v20.push_back(k);
+  for (int k = 100; k >= 1; --k) v100.push_back(k);  // (unsorted: the function sorts)
+  const auto [l20, u20] = QuantileConfidence(v20, 0.95, 0.95);
+  EXPECT_DOUBLE_EQ(l20, 17.0);
+  EXPECT_TRUE(std::isnan(u20));
+  const auto [l100, u100] = QuantileConfidence(v100, 0.95, 0.95);
+  EXPECT_DOUBLE_EQ(l100, 90.0);
+  EXPECT_DOUBLE_EQ(u100, 100.0);
+  // The median of 9: ranks 2 and 8 (P(B <= 1) = 0.0195, P(B <= 2) = 0.0898).
+  const auto [lm, um] = QuantileConfidence({1, 2, 3, 4, 5, 6, 7, 8, 9}, 0.5, 0.95);
+  EXPECT_DOUBLE_EQ(lm, 2.0);
+  EXPECT_DOUBLE_EQ(um, 8.0);
+  // The default sample count bounds the interval (issue 18: 20 did not).
+  EXPECT_GE(ImpactOptions{}.samples, 72);
+}
+
+// impact.md's governing tables: the moment's sagging and hogging apart, each naming the
+// location of its largest p95, with the code values as columns (issue 18: the one "governing"
+// table showed the span's sagging moment, the larger pier hogging one was not in it).
+TEST(Impact, GoverningTablesSplitSaggingAndHogging) {
+  std::vector<ImpactRow> rows;
+  auto add = [&](const char* resp, const char* loc, const char* sense, double p95) {
+    for (const auto& [code, value] : {std::pair{"AASHTO LRFD Table 3.6.2.1-1 all other limit states", 0.33},
+                                      std::pair{"CSA S6-14 3.8.4.5.3 (3 axles)", 0.25}}) {
+      ImpactRow r;
+      r.response = resp;
+      r.location = loc;
+      r.roughness = "B";
+      r.speed_text = "100 km/h";
+      r.mean = p95 / 2;
+      r.p95 = p95;
+      r.p95_low = p95 - 0.05;
+      r.p95_high = NAN;
+      r.sense = sense;
+      r.code = code;
+      r.code_value = value;
+      r.exceeds = p95 > value;
+      rows.push_back(r);
+    }
+  };
+  add("moment", "M1", "sagging", 0.234);
+  add("moment", "G1", "sagging", 0.200);
+  add("moment", "P1", "hogging", 0.333);
+  const std::string md = ImpactGoverningMarkdown(rows);
+  EXPECT_NE(md.find("### moment, sagging\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("### moment, hogging\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| B | 100 km/h | M1 | 0.117 | 0.234 | [0.184, above the largest sample] | 0.330 | 0.250 |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| B | 100 km/h | P1 | 0.167 | 0.333 | [0.283, above the largest sample] | 0.330 **exceeded** | "
+                    "0.250 **exceeded** |"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("| AASHTO LRFD Table 3.6.2.1-1 all other limit states | CSA S6-14 3.8.4.5.3 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("G1"), std::string::npos) << md;  // not the governing sagging location
+}
+
 // --- Code values, each against its hand calculation ---------------------------------------
 // Code values are exact arithmetic on literals: compared to 1e-12.
 constexpr double kCodeTol = 1e-12;

@@ -90,6 +90,29 @@ std::vector<ImpactCode> GirderImpactCodes(const std::string& response, const std
           {fmt::format("CSA S6-14 3.8.4.5.3 ({} axle{})", axles, axles == 1 ? "" : "s"), CsaS6Allowance(axles)}};
 }
 
+std::pair<double, double> QuantileConfidence(std::vector<double> v, double p, double confidence) {
+  const int n = static_cast<int>(v.size());
+  if (n == 0) return {NAN, NAN};
+  std::sort(v.begin(), v.end());
+  const double tail = 0.5 * (1.0 - confidence);
+  // cdf[k] = P(B <= k), B ~ Binomial(n, p), by the pmf's recurrence (in logs: n may be large).
+  std::vector<double> cdf(static_cast<std::size_t>(n) + 1);
+  double acc = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double logpmf = std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0) +
+                          k * std::log(p) + (n - k) * std::log1p(-p);
+    acc += std::exp(logpmf);
+    cdf[static_cast<std::size_t>(k)] = acc;
+  }
+  int l = 0;  // largest rank l with P(B < l) = cdf[l-1] <= tail (0: none)
+  for (int r = 1; r <= n; ++r)
+    if (cdf[static_cast<std::size_t>(r - 1)] <= tail) l = r;
+  int u = n + 1;  // smallest rank u with P(B >= u) = 1 - cdf[u-1] <= tail (n + 1: none)
+  for (int r = n; r >= 1; --r)
+    if (1.0 - cdf[static_cast<std::size_t>(r - 1)] <= tail) u = r;
+  return {l >= 1 ? v[static_cast<std::size_t>(l - 1)] : NAN, u <= n ? v[static_cast<std::size_t>(u - 1)] : NAN};
+}
+
 double Quantile(std::vector<double> v, double p) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
@@ -187,7 +210,7 @@ ImpactResult RunImpact(const ImpactOptions& o, const fs::path& experiment_file,
   for (const auto& s : bspec.spans) res.span_lengths.push_back(s.length);
   const int ns = o.samples, nc = static_cast<int>(o.classes.size()), nv = static_cast<int>(speeds.size());
   // values[s][(c*nv + v)] = list of (response, location, value)
-  struct Val { std::string response, location; double value; double x; };
+  struct Val { std::string response, location; double value; double x; double static_peak; };
   std::vector<std::vector<std::vector<Val>>> values(static_cast<std::size_t>(ns));
   std::vector<double> supports;
   int done = 0;
@@ -219,7 +242,7 @@ ImpactResult RunImpact(const ImpactOptions& o, const fs::path& experiment_file,
       for (int k = 0; k < nv; ++k)
         if (std::abs(r.speed - speeds[static_cast<std::size_t>(k)]) < 1e-9 * r.speed) v = k;
       auto& cell = out[static_cast<std::size_t>(c * nv + v)];
-      cell.push_back({"deck_impact", "deck", ro.metrics.peak_deck_force_ratio - 1, NAN});
+      cell.push_back({"deck_impact", "deck", ro.metrics.peak_deck_force_ratio - 1, NAN, NAN});
       std::map<std::string, double> xs;
       for (const auto& sec : m.responses->sections()) xs[sec.name] = sec.station;
       for (const auto& g : m.bridge_spec.gauges) xs[g.name] = g.station;
@@ -230,7 +253,7 @@ ImpactResult RunImpact(const ImpactOptions& o, const fs::path& experiment_file,
       for (const auto& p : ro.responses.peaks) {
         if (p.response == "acceleration") continue;
         std::string base_loc = p.location.substr(0, p.location.find(' '));
-        cell.push_back({p.response, p.location, p.daf - 1, xs.count(base_loc) ? xs[base_loc] : NAN});
+        cell.push_back({p.response, p.location, p.daf - 1, xs.count(base_loc) ? xs[base_loc] : NAN, p.peak_static});
       }
     }
     std::lock_guard<std::mutex> lock(mu);
@@ -267,6 +290,9 @@ ImpactResult RunImpact(const ImpactOptions& o, const fs::path& experiment_file,
         for (double x : xs) mean += x / static_cast<double>(xs.size());
         if (!std::isfinite(mean)) continue;  // no static value there (deflection at a support)
         const double p95 = Quantile(xs, 0.95);
+        const auto [p95_low, p95_high] = QuantileConfidence(xs, 0.95, 0.95);
+        const std::string sense =
+            first[j].response != "moment" ? "" : first[j].static_peak < 0 ? "hogging" : "sagging";
         const std::vector<ImpactCode> codes =
             first[j].response == "deck_impact"
                 ? DeckImpactCodes()
@@ -274,20 +300,77 @@ ImpactResult RunImpact(const ImpactOptions& o, const fs::path& experiment_file,
         for (const ImpactCode& cd : codes)
           res.rows.push_back({first[j].response, first[j].location, o.classes[static_cast<std::size_t>(c)],
                               speeds[static_cast<std::size_t>(v)], texts[static_cast<std::size_t>(v)], mean, p95,
-                              cd.name, cd.value, p95 > cd.value});
+                              p95_low, p95_high, sense, cd.name, cd.value, p95 > cd.value});
       }
     }
   return res;
+}
+
+std::string ImpactGoverningMarkdown(const std::vector<ImpactRow>& rows) {
+  // A code's column header: its clause without the loaded length ("... I = 50/(L+125) ...").
+  auto header = [](const std::string& code) {
+    const std::size_t cut = std::min(code.find(" I = "), code.find(" ("));
+    return cut == std::string::npos ? code : code.substr(0, cut);
+  };
+  auto ci = [](double lo, double hi) {
+    return fmt::format("[{}, {}]", std::isfinite(lo) ? fmt::format("{:.3f}", lo) : "—",
+                       std::isfinite(hi) ? fmt::format("{:.3f}", hi) : "above the largest sample");
+  };
+  const std::pair<const char*, const char*> kinds[] = {{"deck_impact", ""}, {"deflection", ""}, {"moment", "sagging"},
+                                                      {"moment", "hogging"}, {"shear", ""}, {"reaction", ""}};
+  std::string md;
+  for (const auto& [resp, sense] : kinds) {
+    // (class, speed) groups in the rows' order; per group the location with the largest p95.
+    std::vector<std::pair<std::string, std::string>> groups;
+    std::map<std::pair<std::string, std::string>, std::string> best;  // -> location
+    std::map<std::pair<std::string, std::string>, double> best_p95;
+    for (const ImpactRow& x : rows) {
+      if (x.response != resp || x.sense != sense) continue;
+      const auto g = std::make_pair(x.roughness, x.speed_text);
+      if (!best.count(g)) groups.push_back(g);
+      if (!best.count(g) || x.p95 > best_p95[g]) {
+        best[g] = x.location;
+        best_p95[g] = x.p95;
+      }
+    }
+    if (groups.empty()) continue;
+    std::vector<std::string> codes;
+    for (const ImpactRow& x : rows)
+      if (x.response == resp && x.sense == sense && x.location == best[groups[0]] &&
+          x.roughness == groups[0].first && x.speed_text == groups[0].second)
+        codes.push_back(header(x.code));
+    md += fmt::format("### {}{}\n\n| class | speed | location | mean | p95 | p95, 95 % interval |", resp == std::string("deck_impact") ? "deck impact (tyre force on the deck)" : resp,
+                      *sense ? std::string(", ") + sense : "");
+    for (const auto& c : codes) md += " " + c + " |";
+    md += "\n|---|---|---|---|---|---|" + [&] { std::string s; for (std::size_t k = 0; k < codes.size(); ++k) s += "---|"; return s; }() + "\n";
+    for (const auto& g : groups) {
+      bool first = true;
+      for (const ImpactRow& x : rows) {
+        if (x.response != resp || x.sense != sense || x.location != best[g] || x.roughness != g.first ||
+            x.speed_text != g.second)
+          continue;
+        if (first)
+          md += fmt::format("| {} | {} | {} | {:.3f} | {:.3f} | {} |", x.roughness, x.speed_text, x.location, x.mean,
+                            x.p95, ci(x.p95_low, x.p95_high));
+        first = false;
+        md += fmt::format(" {:.3f}{} |", x.code_value, x.exceeds ? " **exceeded**" : "");
+      }
+      md += "\n";
+    }
+    md += "\n";
+  }
+  return md;
 }
 
 void WriteImpact(const ImpactResult& r, const ImpactOptions& o, const fs::path& dir) {
   const OutputUnits u(o.units);
   {
     std::ofstream os(dir / "impact.csv");
-    os << "response,location,roughness,speed,mean,p95,code,code_value,exceeds\n";
+    os << "response,location,roughness,speed,mean,p95,code,code_value,exceeds,sense,p95_ci_low,p95_ci_high\n";
     for (const auto& x : r.rows)
-      os << fmt::format("{},\"{}\",{},\"{}\",{},{},\"{}\",{},{}\n", x.response, x.location, x.roughness,
-                        x.speed_text, N6(x.mean), N6(x.p95), x.code, N6(x.code_value), x.exceeds ? "yes" : "no");
+      os << fmt::format("{},\"{}\",{},\"{}\",{},{},\"{}\",{},{},{},{},{}\n", x.response, x.location, x.roughness,
+                        x.speed_text, N6(x.mean), N6(x.p95), x.code, N6(x.code_value), x.exceeds ? "yes" : "no",
+                        x.sense, N6(x.p95_low), N6(x.p95_high));
   }
   std::vector<std::string> texts;
   for (const auto& x : r.rows)
@@ -307,7 +390,8 @@ void WriteImpact(const ImpactResult& r, const ImpactOptions& o, const fs::path& 
   std::ofstream gp(dir / "impact.gp");
   gp << "# impact.gp — written by vbi impact; run: gnuplot impact.gp\n"
         "set terminal svg size 1200,900 dynamic font 'sans,11'\nset output 'impact.svg'\nset grid\n"
-        "set multiplot layout 3,2 title 'impact factor (peak / static - 1): mean (solid), 95th percentile (dashed)'\n";
+        "set multiplot layout 3,2 title 'impact factor (peak / static - 1): mean (solid), 95th percentile (dashed)'\n"
+        "set key outside right top font ',8' samplen 2\n";  // beside the panel, never over its curves
   const std::vector<std::string> resp = {"deck_impact", "deflection", "moment", "shear", "reaction"};
   int blk = 0;
   for (const auto& rs : resp) {
@@ -351,15 +435,15 @@ void WriteImpact(const ImpactResult& r, const ImpactOptions& o, const fs::path& 
                     u.FromSi(OutQty::kStation, o.approach), u.Symbol(OutQty::kStation));
   if (note.empty()) md << "![impact factors](impact.svg)\n\n";
   else md << "Plot not drawn: " << note << "\n\n";
-  md << "## Governing locations\n\n| response | location | class | speed | mean | p95 | code | code value | exceeds |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& x : r.rows)
-    if (gov.count(x.response) && gov[x.response] == x.location)
-      md << fmt::format("| {} | {} | {} | {} | {:.3f} | {:.3f} | {} | {:.3f} | {} |\n", x.response, x.location,
-                        x.roughness, x.speed_text, x.mean, x.p95, x.code, x.code_value, x.exceeds ? "**yes**" : "no");
-  md << "\nEvery location: `impact.csv`; every sample: `samples.csv`; the experiment run: "
+  md << fmt::format("## Governing values\n\nPer response kind (the moment's sagging and hogging apart), class and "
+                    "speed: the location with the largest 95th percentile of the {} samples, and every code value "
+                    "beside it. The interval is the 95th percentile's distribution-free 95 % confidence interval "
+                    "from the order statistics.\n\n",
+                    o.samples)
+     << ImpactGoverningMarkdown(r.rows);
+  md << "Every location: `impact.csv`; every sample: `samples.csv`; the experiment run: "
         "`model/impact_experiment.toml` (per sample the seeds and vehicle values are overlay entries). "
-        "Codes and what they mean: docs/impact.md.\n";
+        "Codes and what they mean: docs/bridge_impact.md.\n";
 }
 
 }  // namespace vbi

@@ -1,5 +1,5 @@
 // impact.hpp — `vbi impact`: Monte Carlo of deck impact factors and girder DAFs over random
-// ISO 8608 roads and vehicle-parameter scatter, beside the code values (docs/impact.md).
+// ISO 8608 roads and vehicle-parameter scatter, beside the code values (docs/bridge_impact.md).
 //
 // Each sample s is one road realisation per roughness class (kind = "iso8608", seed from the
 // base seed, s and the class; the same road at every speed: common random numbers) and one
@@ -30,7 +30,10 @@ struct ImpactOptions {
   std::vector<std::string> classes = {"A", "B", "C"};  ///< ISO 8608 classes
   std::vector<double> speeds;                         ///< [m/s]; default 30, 50, 70 mph
   std::vector<std::string> speed_texts;               ///< as typed ("60 km/h"), for names
-  int samples = 20;
+  /// Samples per class and speed. 100: the 95th percentile is then the 95th of 100 values, not
+  /// (as with 20: the 19th to 20th) nearly the largest, and its 95 % confidence interval has a
+  /// finite upper end (QuantileConfidence needs 0.95^n <= 0.025, n >= 72).
+  int samples = 100;
   unsigned long long seed = 1;
   double cov = 0.10;               ///< coefficient of variation of the vehicle parameters [-]
   double approach = 60.0;          ///< rough approach before the deck [m]
@@ -46,6 +49,11 @@ struct ImpactRow {
   double speed = 0;        ///< [m/s]
   std::string speed_text;  ///< as typed
   double mean = 0, p95 = 0;
+  /// Distribution-free 95 % confidence interval of p95 (QuantileConfidence); NaN at an end the
+  /// samples cannot bound (too few of them).
+  double p95_low = 0, p95_high = 0;
+  /// A moment: "sagging" or "hogging", the sign of its static-crawl peak there; else "".
+  std::string sense;
   std::string code;
   double code_value = 0;
   bool exceeds = false;    ///< p95 > code_value
@@ -112,6 +120,18 @@ ImpactResult RunImpact(const ImpactOptions& o, const std::filesystem::path& expe
 
 /// Empirical quantile (linear between order statistics, Hyndman & Fan type 7).
 double Quantile(std::vector<double> v, double p);
+
+/// Distribution-free confidence interval of the p-quantile from the order statistics of `v`
+/// (e.g. Conover, Practical Nonparametric Statistics, 3.2): X_(l) <= ξ_p <= X_(u) with
+/// l the largest rank with P(B < l) <= α/2 and u the smallest with P(B >= u) <= α/2,
+/// B ~ Binomial(n, p), α = 1 − confidence. An end the samples cannot reach (l < 1, u > n) is NaN.
+std::pair<double, double> QuantileConfidence(std::vector<double> v, double p, double confidence);
+
+/// impact.md's governing tables: one per response kind (deck impact, deflection, moment
+/// sagging, moment hogging, shear, reaction), one row per class and speed: the location whose
+/// p95 is the largest of that kind, its mean, p95 and the p95's confidence interval, and every
+/// code value beside (a column each, "**exceeded**" where the p95 is above it).
+std::string ImpactGoverningMarkdown(const std::vector<ImpactRow>& rows);
 
 /// Writes impact.csv, samples.csv, plots and impact.md into `dir`.
 void WriteImpact(const ImpactResult& r, const ImpactOptions& o, const std::filesystem::path& dir);

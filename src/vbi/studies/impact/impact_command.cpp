@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 struct Args {
   std::string bridge, vehicle, out, classes = "A,B,C", speeds = "30 mph,50 mph,70 mph";
   std::string scatter = "10 %", approach = "60 m", envelope = "8 in", dt = "0.5 ms", units;
-  int samples = 20, threads = 0;
+  int samples = 100, threads = 0;
   unsigned long long seed = 1;
   bool force = false, quiet = false;
 };
@@ -80,7 +80,7 @@ CLI::App* AddImpactCommand(CLI::App& app) {
       ->check(cli::List(CLI::IsMember({"A", "B", "C", "D", "E", "F", "G", "H"}), "A,B,C"));
   c->add_option("--speeds", a.speeds, "speeds with units, comma-separated (default \"30 mph,50 mph,70 mph\")")
       ->check(cli::List(cli::QuantityOf(dim::kVelocity, true, "30 mph"), "30 mph,50 mph"));
-  c->add_option("--samples", a.samples, "samples per class and speed (default 20)")
+  c->add_option("--samples", a.samples, "samples per class and speed (default 100: the p95 is not the largest sample, its 95 % interval is bounded)")
       ->check(cli::Integer(1, kMaxImpactSamples, "samples per class and speed"));
   c->add_option("--seed", a.seed, "base seed (default 1)")->check(cli::Unsigned64("base seed"));
   c->add_option("--scatter", a.scatter, "coefficient of variation of the vehicle parameters (default \"10 %\")")

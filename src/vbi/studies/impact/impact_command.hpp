@@ -1,5 +1,5 @@
 // impact_command.hpp — `vbi impact BRIDGE.toml --vehicle VEH.toml --out DIR`: the impact
-// Monte Carlo (impact.hpp, docs/impact.md).
+// Monte Carlo (impact.hpp, docs/bridge_impact.md).
 #pragma once
 
 #include <memory>
