@@ -7,9 +7,7 @@
 //   - for the two-way coupled crossing when the vehicles are far apart (the second enters
 //     the deck after the girder has come to rest from the first: a well-damped girder and a
 //     long gap), since then each vehicle meets the girder alone.
-#include <unistd.h>
 
-#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +17,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "support/scratch_dir.hpp"
+
 #include "vbi/core/error.hpp"
 #include "vbi/study/study.hpp"
 
@@ -26,25 +26,7 @@ namespace vbi {
 namespace {
 namespace fs = std::filesystem;
 
-class Scratch {
- public:
-  Scratch() {
-    static std::atomic<int> n{0};
-    dir_ = fs::temp_directory_path() / fmt::format("vbi_traffic_{}_{}", ::getpid(), n++);
-    fs::create_directories(dir_);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path Write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name) << text;
-    return dir_ / name;
-  }
-
- private:
-  fs::path dir_;
-};
+using Scratch = testing::ScratchDir;
 
 // An experiment on the shipped 30 + 30 m girder (damping ratio `damping`), a flat road of
 // `approach` before the deck, one run at 60 km/h with `coupling`, carrying `traffic`.
@@ -111,7 +93,7 @@ std::pair<double, int> SumError(const TimeHistory& both, const TimeHistory& a, c
 }
 
 TEST(TrafficSuperposition, TwoLanesSideBySideAreTheSumOfEachLaneAloneForcesOnly) {
-  Scratch s;
+  Scratch s("vbi_traffic");
   // Lane 1 at −1.8 m carrying 60 % on the girder, lane 2 at +1.8 m carrying 25 %, 7 m behind.
   const std::string t1 = Entry("T1", -1.8, 0.60), t2 = Entry("T2", 1.8, 0.25, "position = \"7 m\"");
   const TimeHistory both = RunIt(s, Experiment(30, "forces-only", t1 + t2));
@@ -127,7 +109,7 @@ TEST(TrafficSuperposition, TwoLanesSideBySideAreTheSumOfEachLaneAloneForcesOnly)
 }
 
 TEST(TrafficSuperposition, TwoVehiclesFarApartAreTheSumOfTwoSingleCrossingsCoupled) {
-  Scratch s;
+  Scratch s("vbi_traffic");
   // A well-damped girder (20 %): the first truck's free vibration has died out (e^-25) before
   // the second, 150 m behind, reaches the deck.
   ModelOverlay damped;
@@ -155,7 +137,7 @@ TEST(TrafficSuperposition, TwoVehiclesFarApartAreTheSumOfTwoSingleCrossingsCoupl
 }
 
 TEST(TrafficSuperposition, VehiclesOnOneSpotOfOneLaneAreALocatedError) {
-  Scratch s;
+  Scratch s("vbi_traffic");
   const fs::path f = s.Write("e.toml", Experiment(30, "coupled", Entry("T1", 0, 0.6) + Entry("T2", 0, 0.6)));
   try {
     LoadStudy(f);

@@ -8,7 +8,10 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include "vbi/core/config.hpp"
+#include "vbi/core/key_reference.hpp"
 #include "vbi/core/output_units.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
@@ -17,7 +20,6 @@ namespace vbi {
 namespace {
 
 std::string N6(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : "nan"; }
-const std::vector<double> kLimits = {0.15, 0.33, 0.75};
 const std::vector<std::string> kDafs = {"deflection", "moment", "shear"};
 
 struct Bump {
@@ -48,7 +50,23 @@ Bump BumpOf(const ProfileSpec& p, const OutputUnits& u) {
 struct Point {
   double h, speed, deck_if;  // height [in | mm], speed [mph | km/h]
   std::vector<double> daf;
+  double crit = 0;           // what the limits bound: deck_if or a DAF − 1
 };
+
+// Profiles that hold a step or ramp among other features (not a bump study's profile).
+std::vector<std::string> MixedBumpProfiles(const StudyModel& m) {
+  std::vector<std::string> out;
+  for (const auto& r : m.experiment.runs) {
+    const ProfileSpec& p = m.experiment.Profile(r.profile);
+    if (p.features.size() < 2 || std::find(out.begin(), out.end(), p.name) != out.end()) continue;
+    for (const ProfileFeature& f : p.features)
+      if (f.kind == "step" || f.kind == "ramp") {
+        out.push_back(p.name);
+        break;
+      }
+  }
+  return out;
+}
 
 }  // namespace
 
@@ -66,8 +84,17 @@ bool IsApproachBumpStudy(const StudyModel& m) {
 }
 
 std::string WriteApproachBumpOutputs(const StudyModel& m, const std::vector<RunOutcome>& runs,
-                                     OutputDir& out, bool plots) {
-  if (!IsApproachBumpStudy(m)) return "";
+                                     OutputDir& out, bool plots, const BumpLimits& lim) {
+  if (!IsApproachBumpStudy(m)) {
+    const std::vector<std::string> mixed = m.responses ? MixedBumpProfiles(m) : std::vector<std::string>{};
+    if (mixed.empty()) return "";
+    return fmt::format("## Approach bump\n\nNo bump tables (`bump.csv`, `max_bump_height.csv`): profile{} {} "
+                       "hold{} a step or ramp among other features (e.g. on an iso8608 road). The study reads "
+                       "a bump height from profiles that are level or ONE step or ramp on both paths, at least "
+                       "three heights (docs/approach_bump.md, \"What turns the study on\"); run the rough road's "
+                       "effect as its own sweep, or read this experiment's DAFs in `summary.csv`.\n\n",
+                       mixed.size() == 1 ? "" : "s", fmt::join(mixed, ", "), mixed.size() == 1 ? "s" : "");
+  }
   const OutputUnits u(m.experiment.output_units);
   const std::string hu = u.Symbol(OutQty::kDisplacement), vu = u.Symbol(OutQty::kSpeed);
   std::set<std::string> families;
@@ -93,6 +120,12 @@ std::string WriteApproachBumpOutputs(const StudyModel& m, const std::vector<RunO
         p.daf.push_back(g ? g->daf : NAN);
       }
       const ResponsePeak* rr = r.responses.Governing("reaction");
+      if (lim.criterion == "deck_impact") {
+        p.crit = p.deck_if;
+      } else {
+        const ResponsePeak* g = r.responses.Governing(lim.criterion);
+        p.crit = g ? g->daf - 1 : NAN;
+      }
       const double slope_n = b.length > 0 && b.height != 0 ? b.length / std::abs(b.height) : NAN;
       os << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", r.spec.name, veh,
                         b.family.empty() ? "level" : b.family, N6(p.h), N6(slope_n), N6(p.speed),
@@ -104,11 +137,19 @@ std::string WriteApproachBumpOutputs(const StudyModel& m, const std::vector<RunO
     }
   }
   // Largest height under each limit, per vehicle, family and speed.
-  std::string md = "## Approach bump\n\nDeck impact factor = peak tyre force on the deck / static − 1 "
-                   "(over all tyres). Largest bump height keeping it at or under each limit "
-                   "(`max_bump_height.csv`; limits: AASHTO LRFD dynamic load allowances 15 % fatigue, "
-                   "33 % other limit states, 75 % deck joints):\n\n"
-                   "| vehicle | bump | speed [" + vu + "] | ≤ 0.15 | ≤ 0.33 | ≤ 0.75 |\n|---|---|---|---|---|---|\n";
+  const bool aashto = lim.limits == BumpLimits{}.limits;
+  std::string md = "## Approach bump\n\n" +
+                   (lim.criterion == "deck_impact"
+                        ? std::string("Deck impact factor = peak tyre force on the deck / static − 1 (over all tyres).")
+                        : fmt::format("Criterion: the girder's {} DAF − 1 at its governing section "
+                                      "(`[approach_bump] criterion`).", lim.criterion)) +
+                   " Largest bump height keeping it at or under each limit (`max_bump_height.csv`; limits: " +
+                   (aashto ? std::string("AASHTO LRFD dynamic load allowances 15 % fatigue, 33 % other limit states, "
+                                         "75 % deck joints")
+                           : std::string("`[approach_bump] limits`")) +
+                   "):\n\n| vehicle | bump | speed [" + vu + "] |";
+  for (double l : lim.limits) md += fmt::format(" ≤ {:g} |", l);
+  md += "\n|---|---|---|" + [&] { std::string s; for (std::size_t k = 0; k < lim.limits.size(); ++k) s += "---|"; return s; }() + "\n";
   {
     std::ofstream os = out.Open("max_bump_height.csv");
     os << "vehicle," << u.Column("speed", OutQty::kSpeed) << ",limit,"
@@ -120,27 +161,27 @@ std::string WriteApproachBumpOutputs(const StudyModel& m, const std::vector<RunO
         if (ps.size() < 2) continue;  // one height (a level-road run alone at its speed): no answer
         std::sort(ps.begin(), ps.end(), [](const Point* a, const Point* b) { return a->h < b->h; });
         std::string cells;
-        for (double lim : kLimits) {
+        for (double limit : lim.limits) {
           double hmax = NAN;
           std::string note;
-          if (ps.front()->deck_if > lim) {
+          if (ps.front()->crit > limit) {
             hmax = 0;
             note = fmt::format("exceeded at the lowest height tested ({:g} {})", ps.front()->h, hu);
           } else {
             std::size_t k = 1;
-            while (k < ps.size() && ps[k]->deck_if <= lim) ++k;
+            while (k < ps.size() && ps[k]->crit <= limit) ++k;
             if (k == ps.size()) {
               hmax = ps.back()->h;
               note = "not exceeded up to the largest height tested";
             } else {
               const Point &a = *ps[k - 1], &b = *ps[k];
-              hmax = a.h + (lim - a.deck_if) * (b.h - a.h) / (b.deck_if - a.deck_if);
+              hmax = a.h + (limit - a.crit) * (b.h - a.h) / (b.crit - a.crit);
               note = "linear between the tested heights";
             }
           }
           const double L = family_length[key.second];
           const double n = L > 0 && hmax > 0 ? L / u.ToSi(OutQty::kDisplacement, hmax) : NAN;
-          os << fmt::format("{},{},{},{},{},{},{}\n", key.first, N6(v), N6(lim), N6(hmax), key.second,
+          os << fmt::format("{},{},{},{},{},{},{}\n", key.first, N6(v), N6(limit), N6(hmax), key.second,
                             N6(n), note);
           cells += fmt::format(" {}{} |", note.rfind("not", 0) == 0 ? "≥ " : "", N6(std::round(hmax * 100) / 100));
         }
@@ -192,18 +233,45 @@ std::string WriteApproachBumpOutputs(const StudyModel& m, const std::vector<RunO
 }
 
 namespace {
-struct NoSettings : StudySettings {};
+struct BumpSettings : StudySettings {
+  BumpLimits limits;
+};
+
+constexpr KeyDoc kBumpKeys[] = {
+    {"approach_bump", "table", "—", "the approach-bump study's limits (the runs' profiles turn the study on: docs/approach_bump.md)"},
+    {"approach_bump.limits", "array of dimensionless value", "`[\"15 %\", \"33 %\", \"75 %\"]`", "limits the largest bump height is found for: AASHTO LRFD Table 3.6.2.1-1 by default; e.g. EN 1991-2 4.6.1(6) near a joint `[\"30 %\"]`, or your own"},
+    {"approach_bump.criterion", "choice", "`\"deck_impact\"`", "what the limits bound: `\"deck_impact\"` (peak tyre force on the deck / static − 1) or the girder's DAF − 1 at its governing section: `\"deflection\"`, `\"moment\"`, `\"shear\"`, `\"reaction\"`"},
+};
 
 class ApproachBumpStudy final : public Study {
  public:
   std::string_view name() const override { return "approach_bump"; }
-  // (no keys of its own: the runs' profiles say whether an experiment is one)
-  std::shared_ptr<const StudySettings> Read(const ConfigTable&, const ExperimentSpec&) const override {
-    return std::make_shared<NoSettings>();
+  std::vector<KeyTable> KeyTables() const override {
+    return {{"experiment", "Experiment keys of the approach-bump study (`src/vbi/studies/approach_bump/`)",
+             "The study is on when every profile the runs use is level or one step or ramp on both "
+             "paths, with at least three heights (`docs/approach_bump.md`); these keys choose its limits.",
+             kBumpKeys}};
   }
-  StudyReport Write(const StudyModel& m, const StudySettings&, const std::vector<RunOutcome>& runs,
+  // The runs' profiles say whether an experiment is one; [approach_bump] chooses the limits.
+  std::shared_ptr<const StudySettings> Read(const ConfigTable& root, const ExperimentSpec&) const override {
+    auto s = std::make_shared<BumpSettings>();
+    if (auto t = root.OptionalTable("approach_bump")) {
+      if (t->Has("limits")) {
+        std::vector<double> l = t->QuantityArray("limits", dim::kNone, Check::kPositive);
+        if (l.empty()) t->Error("limits", "give at least one limit, e.g. [\"33 %\"]");
+        std::sort(l.begin(), l.end());
+        if (std::adjacent_find(l.begin(), l.end()) != l.end()) t->Error("limits", "a limit is given twice");
+        s->limits.limits = l;
+      }
+      s->limits.criterion = t->Choice("criterion", {"deck_impact", "deflection", "moment", "shear", "reaction"},
+                                      std::string("deck_impact"));
+    }
+    return s;
+  }
+  StudyReport Write(const StudyModel& m, const StudySettings& s, const std::vector<RunOutcome>& runs,
                     OutputDir& out) const override {
-    return {"", WriteApproachBumpOutputs(m, runs, out, m.experiment.solver.write_plots)};
+    const auto& settings = dynamic_cast<const BumpSettings&>(s);
+    return {"", WriteApproachBumpOutputs(m, runs, out, m.experiment.solver.write_plots, settings.limits)};
   }
 };
 }  // namespace

@@ -10,7 +10,9 @@
 //                         the largest height whose deck impact factor stays at or under the
 //                         limit (linear between the tested heights), for the limits 0.15, 0.33
 //                         and 0.75 (the AASHTO LRFD dynamic load allowances for fatigue, all
-//                         other limit states and deck joints, AASHTO LRFD Table 3.6.2.1-1);
+//                         other limit states and deck joints, AASHTO LRFD Table 3.6.2.1-1), or
+//                         those of `[approach_bump] limits`, on the deck impact factor or on a
+//                         girder DAF − 1 (`[approach_bump] criterion`);
 //   plots/bump_<vehicle>_<family>.svg   contours over (height, speed) of the deck impact
 //                         factor and the moment, shear and deflection DAF.
 #pragma once
@@ -24,11 +26,22 @@
 
 namespace vbi {
 
+/// What the largest bump height is found for (`[approach_bump]`): the limits and what they bound.
+struct BumpLimits {
+  /// Impact-factor limits [-], ascending; default AASHTO LRFD Table 3.6.2.1-1 (15 %, 33 %, 75 %).
+  std::vector<double> limits = {0.15, 0.33, 0.75};
+  /// "deck_impact" (peak tyre force on the deck / static − 1) or a girder response whose DAF − 1
+  /// at its governing section is bounded: "deflection", "moment", "shear", "reaction".
+  std::string criterion = "deck_impact";
+};
+
 /// Whether the experiment's runs form an approach-bump study (see above).
 bool IsApproachBumpStudy(const StudyModel& m);
-/// Writes the files above when IsApproachBumpStudy; returns the report's Markdown ("" if not).
+/// Writes the files above when IsApproachBumpStudy; returns the report's Markdown. When the
+/// runs' profiles hold a step or ramp among other features (a settled approach on an iso8608
+/// road), the Markdown says why no bump tables are written; otherwise "".
 std::string WriteApproachBumpOutputs(const StudyModel& m, const std::vector<RunOutcome>& runs,
-                                     OutputDir& out, bool plots);
+                                     OutputDir& out, bool plots, const BumpLimits& limits = {});
 
 /// The study (study/study_plugin.hpp): in every experiment, writing when IsApproachBumpStudy.
 std::unique_ptr<Study> MakeApproachBumpStudy();
