@@ -9,8 +9,10 @@
 #include <map>
 
 #include "vbi/compare/measured_data.hpp"
+#include "vbi/diagnose/candidate_fit.hpp"
 #include "vbi/compare/metrics.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/json.hpp"
 #include "vbi/coupling/crossing.hpp"
 #include "vbi/diagnose/synthetic.hpp"
 #include "vbi/observe/gnuplot.hpp"
@@ -123,22 +125,6 @@ double SumSq(const std::vector<double>& r) {
   return s;
 }
 
-std::string JsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') { o += '\\'; o += c; }
-    else if (c == '\n') o += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) o += fmt::format("\\u{:04x}", c);
-    else o += c;
-  }
-  return o + "\"";
-}
-
-std::string JsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  return fmt::format("{:.6g}", v);
-}
-
 // The phase where the residual sits: largest mean excess of energy share over time share.
 std::string PhaseSummary(const Discrepancy& d, int* phase_index) {
   int best = -1;
@@ -221,6 +207,99 @@ std::string TailSummary(const AlignedSignals& a) {
   return out;
 }
 
+// Where the baseline residual sets in (for the profile_feature position search): per run,
+// the moving RMS (±0.05 s) of the normalised residual summed over channels; the first sample
+// above half its peak, as the simulated front-axle station then.
+CandidateHints OnsetHints(Evaluator& ev, const StudyModel& m0, const std::vector<int>& run_index) {
+  CandidateHints hints;
+  Evaluation b0 = ev.Run({}, true);
+  double best_peak = 0;
+  for (std::size_t k = 0; k < b0.aligned.size(); ++k) {
+    const AlignedSignals& a = b0.aligned[k];
+    const int n = a.samples();
+    if (n < 10) continue;
+    std::vector<double> e2(n, 0.0);
+    for (int c = 0; c < a.channels(); ++c) {
+      double ss = 0;
+      for (double v : a.measured[c]) ss += v * v;
+      const double rms = std::sqrt(ss / n) > 0 ? std::sqrt(ss / n) : 1.0;
+      for (int i = 0; i < n; ++i) e2[i] += std::pow((a.simulated[c][i] - a.measured[c][i]) / rms, 2);
+    }
+    const double dt = (a.t.back() - a.t.front()) / (n - 1);
+    const int w = std::max(1, static_cast<int>(0.05 / dt));
+    std::vector<double> cum(n + 1, 0.0);
+    for (int i = 0; i < n; ++i) cum[i + 1] = cum[i] + e2[i];
+    std::vector<double> env(n);
+    double peak = 0;
+    for (int i = 0; i < n; ++i) {
+      const int lo = std::max(0, i - w), hi = std::min(n, i + w + 1);
+      env[i] = std::sqrt((cum[hi] - cum[lo]) / (hi - lo));
+      peak = std::max(peak, env[i]);
+    }
+    if (peak <= best_peak || a.front_station.size() != static_cast<std::size_t>(n)) continue;
+    best_peak = peak;
+    for (int i = 0; i < n; ++i)
+      if (env[i] >= 0.5 * peak) {
+        hints.onset_station = a.front_station[i];
+        break;
+      }
+  }
+  const RunSpec& spec0 = m0.experiment.runs[static_cast<std::size_t>(run_index.front())];
+  const Crossing c0 = MakeCrossing(m0, spec0);
+  std::vector<double> supports;
+  if (m0.bridge) supports = m0.bridge_spec.support_stations();
+  const CrossingGeometry g = CrossingGeometry::Of(c0, supports);
+  if (!g.supports.empty()) hints.route_end = g.bridge_start + g.supports.back();
+  else if (!b0.aligned.empty() && !b0.aligned.front().front_station.empty())
+    hints.route_end = b0.aligned.front().front_station.back();
+  return hints;
+}
+
+// One candidate fitted to every measured run: its fit, uncertainties (inflated for correlated
+// residuals, N/N_eff, and the model-form level in quadrature), NRMSE, or the solver's error.
+// The residual segments and kept-sample count are filled by the first evaluation.
+CandidateOutcome FitOutcome(const CandidateEffect& eff, Evaluator& ev, const DiagnoseOptions& opt,
+                            std::vector<std::vector<std::pair<int, int>>>& segments, double& kept) {
+  CandidateOutcome co;
+  co.effect = eff;
+  const auto tc = std::chrono::steady_clock::now();
+  const int before = ev.crossings;
+  try {
+    std::vector<double> last_x;
+    std::vector<double> last_r;
+    const ResidualFn residual = [&](const std::vector<double>& x) {
+      if (!last_r.empty() && x == last_x) return last_r;
+      std::vector<double> r;
+      try {
+        Evaluation e = ev.Run(eff.overlay(x), false);
+        if (segments.empty()) segments = e.segments, kept = e.kept;
+        r = std::move(e.residual);
+      } catch (const SolverError&) {
+        r.clear();  // a step the solver cannot take: the optimizer rejects it
+      }
+      last_x = x;
+      last_r = r;
+      return r;
+    };
+    co.fit = FitCandidate(eff, residual, {opt.max_iterations, {opt.scan_points, 1, true}});
+    if (co.fit.residual.empty()) throw SolverError("the candidate's model could not be simulated");
+    co.n_eff = EffectiveOf(co.fit.residual, segments);
+    const double n = static_cast<double>(co.fit.residual.size()) * kept / co.fit.residual.size();
+    co.fit.sigma = StandardUncertainty(co.fit.jacobian, co.fit.residual, kept / std::max(1.0, co.n_eff));
+    for (std::size_t j = 0; j < co.fit.sigma.size(); ++j) {
+      const double sens = std::sqrt(SumSq(co.fit.jacobian[j]) / std::max(1.0, kept));
+      const double mf = sens > 0 ? opt.model_form_nrmse / sens : INFINITY;
+      co.fit.sigma[j] = std::hypot(co.fit.sigma[j], mf);
+    }
+    co.nrmse = std::sqrt(SumSq(co.fit.residual) / n);
+  } catch (const SolverError& e) {
+    co.error = e.what();
+  }
+  co.fit.evaluations = ev.crossings - before;
+  co.seconds = Seconds(tc);
+  return co;
+}
+
 }  // namespace
 
 Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
@@ -294,140 +373,25 @@ Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
   }
   Evaluator ev(experiment, opt.overrides, work, run_index, data);
 
-  // Where the baseline residual sets in (for the profile_feature position search): per run,
-  // the moving RMS (±0.05 s) of the normalised residual summed over channels; the first sample
-  // above half its peak, as the simulated front-axle station then.
-  CandidateHints hints;
-  {
-    Evaluation b0 = ev.Run({}, true);
-    double best_peak = 0;
-    for (std::size_t k = 0; k < b0.aligned.size(); ++k) {
-      const AlignedSignals& a = b0.aligned[k];
-      const int n = a.samples();
-      if (n < 10) continue;
-      std::vector<double> e2(n, 0.0);
-      for (int c = 0; c < a.channels(); ++c) {
-        double ss = 0;
-        for (double v : a.measured[c]) ss += v * v;
-        const double rms = std::sqrt(ss / n) > 0 ? std::sqrt(ss / n) : 1.0;
-        for (int i = 0; i < n; ++i) e2[i] += std::pow((a.simulated[c][i] - a.measured[c][i]) / rms, 2);
-      }
-      const double dt = (a.t.back() - a.t.front()) / (n - 1);
-      const int w = std::max(1, static_cast<int>(0.05 / dt));
-      std::vector<double> cum(n + 1, 0.0);
-      for (int i = 0; i < n; ++i) cum[i + 1] = cum[i] + e2[i];
-      std::vector<double> env(n);
-      double peak = 0;
-      for (int i = 0; i < n; ++i) {
-        const int lo = std::max(0, i - w), hi = std::min(n, i + w + 1);
-        env[i] = std::sqrt((cum[hi] - cum[lo]) / (hi - lo));
-        peak = std::max(peak, env[i]);
-      }
-      if (peak <= best_peak || a.front_station.size() != static_cast<std::size_t>(n)) continue;
-      best_peak = peak;
-      for (int i = 0; i < n; ++i)
-        if (env[i] >= 0.5 * peak) {
-          hints.onset_station = a.front_station[i];
-          break;
-        }
-    }
-    const RunSpec& spec0 = m0.experiment.runs[static_cast<std::size_t>(run_index.front())];
-    const Crossing c0 = MakeCrossing(m0, spec0);
-    std::vector<double> supports;
-    if (m0.bridge) supports = m0.bridge_spec.support_stations();
-    const CrossingGeometry g = CrossingGeometry::Of(c0, supports);
-    if (!g.supports.empty()) hints.route_end = g.bridge_start + g.supports.back();
-    else if (!b0.aligned.empty() && !b0.aligned.front().front_station.empty())
-      hints.route_end = b0.aligned.front().front_station.back();
-  }
+  CandidateHints hints = OnsetHints(ev, m0, run_index);
 
   // Candidates, each fitted.
+  for (const auto& dd : data)
+    for (const auto& ch : dd.channels) hints.gauge_measured |= ch.kind == ChannelKind::kGauge;
   std::vector<CandidateEffect> effects = StandardCandidates(m0, run_index, hints);
   CheckCandidateNames(opt.only, effects);
   double best_rss = INFINITY;
   std::vector<double> best_residual;
   std::vector<std::vector<std::pair<int, int>>> segments;
   double kept = 0;
-  bool gauge_measured = false;
-  for (const auto& dd : data)
-    for (const auto& ch : dd.channels) gauge_measured |= ch.kind == ChannelKind::kGauge;
   for (const auto& eff : effects) {
-    if (eff.name == "gauge_compliance" && !gauge_measured) continue;
-    if (!opt.only.empty() && eff.name != "none" &&
-        std::find(opt.only.begin(), opt.only.end(), eff.name) == opt.only.end())
-      continue;
-    CandidateOutcome co;
-    co.effect = eff;
-    const auto tc = std::chrono::steady_clock::now();
-    const int before = ev.crossings;
-    try {
-      std::vector<double> last_x;
-      std::vector<double> last_r;
-      FitProblem p;
-      p.residual = [&](const std::vector<double>& x) {
-        if (!last_r.empty() && x == last_x) return last_r;
-        std::vector<double> r;
-        try {
-          Evaluation e = ev.Run(eff.overlay(x), false);
-          if (segments.empty()) segments = e.segments, kept = e.kept;
-          r = std::move(e.residual);
-        } catch (const SolverError&) {
-          r.clear();  // a step the solver cannot take: the optimizer rejects it
-        }
-        last_x = x;
-        last_r = r;
-        return r;
-      };
-      for (const auto& par : eff.parameters) {
-        p.lower.push_back(par.lower);
-        p.upper.push_back(par.upper);
-        p.start.push_back(par.start);
-      }
-      p.max_iterations = opt.max_iterations;
-      // A coarse scan of a one-parameter candidate picks the fit's start (the misfit of a
-      // nonlinear effect can have shallow side minima).
-      if (p.start.size() == 1 && opt.scan_points > 1) {
-        double best = SumSq(p.residual(p.start));
-        for (int k = 0; k < opt.scan_points; ++k) {
-          const double x = p.lower[0] + (p.upper[0] - p.lower[0]) * (k + 0.5) / opt.scan_points;
-          const std::vector<double> r = p.residual({x});
-          if (!r.empty() && SumSq(r) < best) {
-            best = SumSq(r);
-            p.start = {x};
-          }
-        }
-      }
-      if (!eff.scan.empty()) {
-        double best = SumSq(p.residual(p.start));
-        for (const auto& x : eff.scan) {
-          const std::vector<double> r = p.residual(x);
-          if (!r.empty() && SumSq(r) < best) {
-            best = SumSq(r);
-            p.start = x;
-          }
-        }
-      }
-      co.fit = FitBounded(p, 1.0);
-      if (co.fit.residual.empty()) throw SolverError("the candidate's model could not be simulated");
-      co.n_eff = EffectiveOf(co.fit.residual, segments);
-      const double n = static_cast<double>(co.fit.residual.size()) * kept / co.fit.residual.size();
-      co.fit.sigma = StandardUncertainty(co.fit.jacobian, co.fit.residual, kept / std::max(1.0, co.n_eff));
-      for (std::size_t j = 0; j < co.fit.sigma.size(); ++j) {
-        const double sens = std::sqrt(SumSq(co.fit.jacobian[j]) / std::max(1.0, kept));
-        const double mf = sens > 0 ? opt.model_form_nrmse / sens : INFINITY;
-        co.fit.sigma[j] = std::hypot(co.fit.sigma[j], mf);
-      }
-      const double rss = SumSq(co.fit.residual);
-      co.nrmse = std::sqrt(rss / n);
-      if (rss < best_rss) {
-        best_rss = rss;
-        best_residual = co.fit.residual;
-      }
-    } catch (const SolverError& e) {
-      co.error = e.what();
+    if (!eff.not_applicable.empty() || !CandidateSelected(opt.only, eff.name)) continue;
+    CandidateOutcome co = FitOutcome(eff, ev, opt, segments, kept);
+    const double rss = co.error.empty() ? SumSq(co.fit.residual) : INFINITY;
+    if (rss < best_rss) {
+      best_rss = rss;
+      best_residual = co.fit.residual;
     }
-    co.fit.evaluations = ev.crossings - before;
-    co.seconds = Seconds(tc);
     d.candidates.push_back(std::move(co));
   }
 
@@ -517,64 +481,53 @@ Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
 }
 
 std::string DiagnosisJson(const Diagnosis& d, const fs::path& folder) {
-  std::string j = "{\n";
-  j += fmt::format("  \"effect\": {},\n", JsonString(d.effect));
-  j += fmt::format("  \"evidence\": {},\n", JsonString(d.evidence));
   const CandidateOutcome& named = d.candidates[d.decision.named];
-  j += "  \"parameters\": [";
+  Json j;
+  j["effect"] = d.effect;
+  j["evidence"] = d.evidence;
+  j["parameters"] = Json::array();
   for (std::size_t i = 0; i < named.effect.parameters.size(); ++i) {
     const auto& p = named.effect.parameters[i];
-    j += fmt::format("{}\n    {{\"name\": {}, \"value\": {}, \"uncertainty\": {}, \"unit\": {}, "
-                     "\"lower\": {}, \"upper\": {}}}",
-                     i ? "," : "", JsonString(p.name), JsonNumber(named.fit.x[i] * p.display),
-                     JsonNumber(named.fit.sigma[i] * p.display), JsonString(p.unit),
-                     JsonNumber(p.lower * p.display), JsonNumber(p.upper * p.display));
+    j["parameters"].push_back({{"name", p.name}, {"value", JsonFigure(named.fit.x[i] * p.display)},
+                               {"uncertainty", JsonFigure(named.fit.sigma[i] * p.display)}, {"unit", p.unit},
+                               {"lower", JsonFigure(p.lower * p.display)}, {"upper", JsonFigure(p.upper * p.display)}});
   }
-  j += named.effect.parameters.empty() ? "],\n" : "\n  ],\n";
-  j += "  \"candidates\": [";
-  for (std::size_t i = 0; i < d.candidates.size(); ++i) {
-    const auto& c = d.candidates[i];
-    j += fmt::format("{}\n    {{\"effect\": {}, \"nrmse\": {}, \"bic\": {}, \"delta_bic\": {}, "
-                     "\"crossings\": {}, \"seconds\": {}, \"at_bound\": {}, \"parameters\": [",
-                     i ? "," : "", JsonString(c.effect.name), JsonNumber(c.error.empty() ? c.nrmse : NAN),
-                     JsonNumber(c.error.empty() ? c.bic : NAN),
-                     JsonNumber(c.error.empty() ? c.bic - d.candidates[d.decision.best].bic : NAN),
-                     c.fit.evaluations, JsonNumber(c.seconds), c.fit.at_bound ? "true" : "false");
+  j["candidates"] = Json::array();
+  for (const auto& c : d.candidates) {
+    const bool ok = c.error.empty();
+    Json cj = {{"effect", c.effect.name}, {"nrmse", JsonFigure(ok ? c.nrmse : NAN)},
+               {"bic", JsonFigure(ok ? c.bic : NAN)},
+               {"delta_bic", JsonFigure(ok ? c.bic - d.candidates[d.decision.best].bic : NAN)},
+               {"crossings", c.fit.evaluations}, {"seconds", JsonFigure(c.seconds)}, {"at_bound", c.fit.at_bound},
+               {"parameters", Json::array()}};
     for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k) {
       const auto& p = c.effect.parameters[k];
-      j += fmt::format("{}{{\"name\": {}, \"value\": {}, \"uncertainty\": {}, \"unit\": {}}}", k ? ", " : "",
-                       JsonString(p.name), JsonNumber(c.fit.x[k] * p.display),
-                       JsonNumber(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN),
-                       JsonString(p.unit));
+      cj["parameters"].push_back({{"name", p.name}, {"value", JsonFigure(c.fit.x[k] * p.display)},
+                                  {"uncertainty", JsonFigure(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN)},
+                                  {"unit", p.unit}});
     }
-    j += "]";
-    if (!c.error.empty()) j += fmt::format(", \"error\": {}", JsonString(c.error));
-    j += "}";
+    if (!ok) cj["error"] = c.error;
+    j["candidates"].push_back(std::move(cj));
   }
-  j += "\n  ],\n";
-  const std::string runner = d.decision.runner_up >= 0 ? d.candidates[d.decision.runner_up].effect.name : "";
-  j += fmt::format("  \"best_by_bic\": {},\n  \"runner_up\": {},\n  \"margin_delta_bic\": {},\n",
-                   JsonString(d.candidates[d.decision.best].effect.name), JsonString(runner),
-                   JsonNumber(d.decision.margin));
-  j += fmt::format("  \"decision\": {},\n", JsonString(d.decision.reason));
-  j += fmt::format("  \"baseline_nrmse\": {},\n  \"final_nrmse\": {},\n", JsonNumber(d.baseline_nrmse),
-                   JsonNumber(d.final_nrmse));
-  j += "  \"channels\": [";
-  for (std::size_t i = 0; i < d.channels.size(); ++i)
-    j += fmt::format("{}\n    {{\"run\": {}, \"channel\": {}, \"baseline_nrmse\": {}, \"final_nrmse\": {}}}",
-                     i ? "," : "", JsonString(d.channels[i].run), JsonString(d.channels[i].id),
-                     JsonNumber(d.channels[i].before), JsonNumber(d.channels[i].after));
-  j += "\n  ],\n";
-  j += "  \"measured\": [";
-  for (std::size_t i = 0; i < d.measured.size(); ++i)
-    j += fmt::format("{}{{\"run\": {}, \"file\": {}}}", i ? ", " : "", JsonString(d.measured[i].run),
-                     JsonString(fs::proximate(d.measured[i].file, folder).generic_string()));
-  j += "],\n";
-  j += fmt::format("  \"samples\": {},\n  \"effective_samples\": {},\n", JsonNumber(d.samples),
-                   JsonNumber(d.effective_samples));
-  j += fmt::format("  \"crossings\": {},\n  \"seconds\": {},\n", d.crossings, JsonNumber(d.seconds));
-  j += "  \"updated_model\": \"overlay.toml\"\n}\n";
-  return j;
+  j["best_by_bic"] = d.candidates[d.decision.best].effect.name;
+  j["runner_up"] = d.decision.runner_up >= 0 ? d.candidates[d.decision.runner_up].effect.name : "";
+  j["margin_delta_bic"] = JsonFigure(d.decision.margin);
+  j["decision"] = d.decision.reason;
+  j["baseline_nrmse"] = JsonFigure(d.baseline_nrmse);
+  j["final_nrmse"] = JsonFigure(d.final_nrmse);
+  j["channels"] = Json::array();
+  for (const auto& c : d.channels)
+    j["channels"].push_back({{"run", c.run}, {"channel", c.id}, {"baseline_nrmse", JsonFigure(c.before)},
+                             {"final_nrmse", JsonFigure(c.after)}});
+  j["measured"] = Json::array();
+  for (const auto& m : d.measured)
+    j["measured"].push_back({{"run", m.run}, {"file", fs::proximate(m.file, folder).generic_string()}});
+  j["samples"] = JsonFigure(d.samples);
+  j["effective_samples"] = JsonFigure(d.effective_samples);
+  j["crossings"] = d.crossings;
+  j["seconds"] = JsonFigure(d.seconds);
+  j["updated_model"] = "overlay.toml";
+  return JsonText(j);
 }
 
 void WriteDiagnosis(const Diagnosis& d, const OutputDir& out) {

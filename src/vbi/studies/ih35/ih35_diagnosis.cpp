@@ -18,8 +18,10 @@
 
 #include "vbi/core/csv_table.hpp"
 #include "vbi/core/error.hpp"
+#include "vbi/core/json.hpp"
 #include "vbi/core/units.hpp"
 #include "vbi/observe/gnuplot.hpp"
+#include "vbi/diagnose/candidate_fit.hpp"
 #include "vbi/studies/ih35/ih35_study.hpp"
 #include "vbi/road/profile_spec.hpp"
 
@@ -30,10 +32,16 @@ namespace {
 constexpr double kIn = 0.0254;
 const std::vector<std::string> kLeft{"1L", "2L", "4L", "5L", "6L", "7L"};
 const std::vector<std::string> kRight{"1R", "3R", "4R"};
-// DYMOL's Table 10 "within 10 %" and the measured mean dynamic components (all cells) at
-// 10 / 30 / 60 mph (docs/ih35.md; the report's text and Appendix C).
+// The report's test speeds [mph] (Appendix C: every class at 10, 30 and 60 mph).
 const int kSpeeds[3] = {10, 30, 60};
-const double kDymolWithin10[3] = {92, 82, 53};
+
+// DYMOL's Table 10 "within 10 %" over all classes (I-V) at `speed`, from the report's table as
+// the comparison read it (summary_table10_11_model_vs_observed.csv: 92 / 82 / 53 %).
+double DymolWithin10(const Ih35Comparison& c, int speed) {
+  for (const Ih35ReportRow& r : c.report_table10)
+    if (r.speed_mph == speed && r.vehicle_class == "I-V") return r.pct_within_10;
+  return NAN;
+}
 
 bool SplitCsvLine(const std::string& line, std::vector<std::string>& out) {
   out.clear();
@@ -157,16 +165,18 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
   // The report's own explanation (ch. 11): "the wheel load transducers were standing slightly
   // above the surrounding pavement by perhaps 1/8 to 1/4 inch in the wheel paths" — the flexible
   // pavement rutted ~1/4 in around the rigid, grouted frames. One height h for every transducer;
-  // the geometry is not fitted: the Model 880's top is 22 in along travel (ch. 5: 22 x 54 in in
-  // plan), centred on its 18-in effective platform.
+  // the geometry is not fitted: the transducer's top along travel, centred on its platform
+  // ([comparison] transducer_top; the Model 880's is 22 in, ch. 5: 22 x 54 in in plan).
   {
-    const double frame = 22 * kIn;
+    const double top = st->comparison.transducer_top;
     CandidateEffect e{"transducer_proud",
-                      "every transducer's 22-in top (ch. 5) standing h above the rutted pavement around it "
-                      "(ch. 11: 'perhaps 1/8 to 1/4 inch'), both paths, every profile",
+                      fmt::format("every transducer's {:.0f}-in top ([comparison] transducer_top) standing h above "
+                                  "the rutted pavement around it (ch. 11: 'perhaps 1/8 to 1/4 inch'), both paths, "
+                                  "every profile", (top > 0 ? top : scales.front().platform) / kIn),
                       {{"height", "in", 1 / kIn, -0.25 * kIn, 0.5 * kIn, 0.125 * kIn}},
                       [=](const std::vector<double>& x) {
                         return ScaleBoards(nfeat, scales, origin, [&](std::size_t k) {
+                          const double frame = top > 0 ? top : scales[k].platform;
                           return std::array{-0.5 * (frame - scales[k].platform), frame, x[0]};
                         });
                       }};
@@ -403,17 +413,6 @@ void CopyTree(const fs::path& from, const fs::path& to) {
   }
 }
 
-std::string JsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\', o += c;
-    else if (c == '\n') o += "\\n";
-    else if (static_cast<unsigned char>(c) < 0x20) o += fmt::format("\\u{:04x}", c);
-    else o += c;
-  }
-  return o + "\"";
-}
-std::string JsonNumber(double x) { return std::isfinite(x) ? fmt::format("{:.6g}", x) : "null"; }
 
 }  // namespace
 
@@ -649,9 +648,7 @@ Ih35Diagnosis DiagnoseIh35(const fs::path& experiment, const ModelOverlay& base,
     std::vector<CandidateEffect> candidates = ScaleCandidates(m, tmp);
     if (round == 0) CheckCandidateNames(o.only_candidates, candidates);
     for (auto& eff : candidates) {
-      if (used.count(eff.name)) continue;
-      if (!o.only_candidates.empty() && eff.name != "none" &&
-          std::find(o.only_candidates.begin(), o.only_candidates.end(), eff.name) == o.only_candidates.end())
+      if (used.count(eff.name) || !eff.not_applicable.empty() || !CandidateSelected(o.only_candidates, eff.name))
         continue;
       Ih35Candidate c;
       c.effect = eff;
@@ -662,43 +659,11 @@ Ih35Diagnosis DiagnoseIh35(const fs::path& experiment, const ModelOverlay& base,
         return residual_of(fit_eval(ov));
       };
       try {
-        if (eff.parameters.empty()) {
-          c.fit.residual = eval({});
-          c.fit.evaluations = 1;
-        } else {
-          FitProblem p;
-          for (const auto& q : eff.parameters) {
-            p.lower.push_back(q.lower);
-            p.upper.push_back(q.upper);
-            p.start.push_back(q.start);
-          }
-          p.residual = eval;
-          p.max_iterations = o.max_iterations;
-          // Start points: a coarse scan of the first parameter (side minima), the others at their
-          // start (candidates of up to 3 parameters), and the candidate's own start vectors.
-          double best = INFINITY;
-          int scanned = 0;
-          std::vector<std::vector<double>> starts;
-          if (p.start.size() <= 3)
-            for (int i = 0; i < 5; ++i) {
-              std::vector<double> x = p.start;
-              x[0] = p.lower[0] + (p.upper[0] - p.lower[0]) * (0.1 + 0.2 * i);
-              starts.push_back(x);
-            }
-          else
-            starts.push_back(p.start);
-          for (const auto& x : eff.scan) starts.push_back(x);
-          std::vector<double> start = p.start;
-          for (const auto& x : starts) {
-            double s = 0;
-            for (double r : eval(x)) s += r * r;
-            ++scanned;
-            if (s < best) best = s, start = x;
-          }
-          p.start = start;
-          c.fit = FitBounded(p, 1.0);
-          c.fit.evaluations += scanned;
-        }
+        // Start points: a coarse grid over the first parameter (side minima) for candidates of up
+        // to 3 parameters, the others at their start, and the candidate's own start vectors.
+        int scanned = 0;
+        c.fit = FitCandidate(eff, eval, {o.max_iterations, {5, 3, false}}, &scanned);
+        c.fit.evaluations += scanned;
         double rss = 0;
         for (double r : c.fit.residual) rss += r * r;
         c.nrmse = nrmse_of(c.fit.residual);
@@ -961,86 +926,79 @@ void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
     if (r.decision.named > 0) named.push_back(&r.candidates[r.decision.named]);
   const Ih35Round& first = d.rounds.front();
   {
-    std::string j = "{\n";
-    j += fmt::format("  \"effect\": {},\n", JsonString(d.effects.empty() ? "none" : fmt::format("{}", fmt::join(d.effects, " + "))));
-    j += fmt::format("  \"effects\": [{}],\n", [&] {
-      std::string s;
-      for (std::size_t i = 0; i < d.effects.size(); ++i) s += (i ? ", " : "") + JsonString(d.effects[i]);
-      return s;
-    }());
+    Json j;
+    j["effect"] = d.effects.empty() ? "none" : fmt::format("{}", fmt::join(d.effects, " + "));
+    j["effects"] = d.effects;
     std::string evidence;
     for (std::size_t i = 0; i < d.rounds.size(); ++i)
       evidence += fmt::format("{}round {}: {}", i ? " " : "", i + 1, d.rounds[i].decision.reason);
-    j += fmt::format("  \"evidence\": {},\n", JsonString(evidence));
-    j += "  \"parameters\": [";
-    bool firstp = true;
+    j["evidence"] = evidence;
+    j["parameters"] = Json::array();
     for (const auto* c : named)
       for (std::size_t i = 0; i < c->effect.parameters.size(); ++i) {
         const auto& p = c->effect.parameters[i];
-        j += fmt::format("{}\n    {{\"effect\": {}, \"name\": {}, \"value\": {}, \"uncertainty\": {}, \"unit\": {}, \"lower\": {}, \"upper\": {}}}",
-                         firstp ? "" : ",", JsonString(c->effect.name), JsonString(p.name), JsonNumber(c->fit.x[i] * p.display),
-                         JsonNumber(i < c->fit.sigma.size() ? c->fit.sigma[i] * p.display : NAN), JsonString(p.unit),
-                         JsonNumber(p.lower * p.display), JsonNumber(p.upper * p.display));
-        firstp = false;
+        j["parameters"].push_back({{"effect", c->effect.name}, {"name", p.name},
+                                   {"value", JsonFigure(c->fit.x[i] * p.display)},
+                                   {"uncertainty", JsonFigure(i < c->fit.sigma.size() ? c->fit.sigma[i] * p.display : NAN)},
+                                   {"unit", p.unit}, {"lower", JsonFigure(p.lower * p.display)},
+                                   {"upper", JsonFigure(p.upper * p.display)}});
       }
-    j += "\n  ],\n  \"rounds\": [";
-    for (std::size_t ri = 0; ri < d.rounds.size(); ++ri) {
-      const auto& r = d.rounds[ri];
-      j += fmt::format("{}\n    {{\"named\": {}, \"best_by_bic\": {}, \"runner_up\": {}, \"margin_delta_bic\": {}, \"decision\": {}, \"candidates\": [",
-                       ri ? "," : "", JsonString(r.effect), JsonString(r.candidates[r.decision.best].effect.name),
-                       JsonString(r.decision.runner_up >= 0 ? r.candidates[r.decision.runner_up].effect.name : ""),
-                       JsonNumber(r.decision.margin), JsonString(r.decision.reason));
-      for (std::size_t i = 0; i < r.candidates.size(); ++i) {
-        const auto& c = r.candidates[i];
-        j += fmt::format("{}\n      {{\"effect\": {}, \"nrmse\": {}, \"bic\": {}, \"delta_bic\": {}, \"crossings_evaluations\": {}, \"seconds\": {}, \"at_bound\": {}, \"parameters\": [",
-                         i ? "," : "", JsonString(c.effect.name), JsonNumber(c.nrmse), JsonNumber(c.bic),
-                         JsonNumber(c.bic - r.candidates[r.decision.best].bic), c.fit.evaluations, JsonNumber(c.seconds),
-                         c.fit.at_bound ? "true" : "false");
+    auto three = [](const double (&v)[3]) { return Json::array({JsonFigure(v[0]), JsonFigure(v[1]), JsonFigure(v[2])}); };
+    j["rounds"] = Json::array();
+    for (const auto& r : d.rounds) {
+      Json rj = {{"named", r.effect}, {"best_by_bic", r.candidates[r.decision.best].effect.name},
+                 {"runner_up", r.decision.runner_up >= 0 ? r.candidates[r.decision.runner_up].effect.name : ""},
+                 {"margin_delta_bic", JsonFigure(r.decision.margin)}, {"decision", r.decision.reason},
+                 {"candidates", Json::array()}};
+      for (const auto& c : r.candidates) {
+        Json cj = {{"effect", c.effect.name}, {"nrmse", JsonFigure(c.nrmse)}, {"bic", JsonFigure(c.bic)},
+                   {"delta_bic", JsonFigure(c.bic - r.candidates[r.decision.best].bic)},
+                   {"crossings_evaluations", c.fit.evaluations}, {"seconds", JsonFigure(c.seconds)},
+                   {"at_bound", c.fit.at_bound}, {"parameters", Json::array()}};
         for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k) {
           const auto& p = c.effect.parameters[k];
-          j += fmt::format("{}{{\"name\": {}, \"value\": {}, \"uncertainty\": {}, \"unit\": {}}}", k ? ", " : "",
-                           JsonString(p.name), JsonNumber(c.fit.x[k] * p.display),
-                           JsonNumber(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN), JsonString(p.unit));
+          cj["parameters"].push_back({{"name", p.name}, {"value", JsonFigure(c.fit.x[k] * p.display)},
+                                      {"uncertainty", JsonFigure(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN)},
+                                      {"unit", p.unit}});
         }
-        j += fmt::format("], \"validation\": {{\"within_10\": [{}, {}, {}], \"mean_dynamic\": [{}, {}, {}], \"rms\": [{}, {}, {}]}}",
-                         JsonNumber(c.validation_within10[0]), JsonNumber(c.validation_within10[1]), JsonNumber(c.validation_within10[2]),
-                         JsonNumber(c.validation_mean[0]), JsonNumber(c.validation_mean[1]), JsonNumber(c.validation_mean[2]),
-                         JsonNumber(c.validation_rms[0]), JsonNumber(c.validation_rms[1]), JsonNumber(c.validation_rms[2]));
-        if (!c.error.empty()) j += ", \"error\": " + JsonString(c.error);
-        j += "}";
+        cj["validation"] = {{"within_10", three(c.validation_within10)}, {"mean_dynamic", three(c.validation_mean)},
+                            {"rms", three(c.validation_rms)}};
+        if (!c.error.empty()) cj["error"] = c.error;
+        rj["candidates"].push_back(std::move(cj));
       }
-      j += "]}";
+      j["rounds"].push_back(std::move(rj));
     }
-    j += "\n  ],\n";
-    j += fmt::format("  \"best_by_bic\": {},\n", JsonString(first.candidates[first.decision.best].effect.name));
-    j += fmt::format("  \"runner_up\": {},\n", JsonString(first.decision.runner_up >= 0 ? first.candidates[first.decision.runner_up].effect.name : ""));
-    j += fmt::format("  \"margin_delta_bic\": {},\n", JsonNumber(first.decision.margin));
-    j += fmt::format("  \"decision\": {},\n", JsonString(first.decision.reason));
-    j += fmt::format("  \"objective\": {},\n", JsonString(o.objective));
-    j += fmt::format("  \"baseline_nrmse\": {},\n  \"final_nrmse\": {},\n", JsonNumber(d.baseline_nrmse), JsonNumber(d.final_nrmse));
-    j += fmt::format("  \"measured\": {},\n", JsonString(o.observations.generic_string()));
-    j += fmt::format("  \"fit_roughness\": [{}],\n  \"validate_roughness\": [{}],\n", fmt::join(o.fit_roughness, ", "),
-                     fmt::join(o.validate_roughness, ", "));
-    j += fmt::format("  \"samples\": {},\n  \"effective_samples\": {},\n", JsonNumber(d.samples), JsonNumber(d.effective_samples));
-    j += "  \"validation\": {";
-    for (int si = 0; si < 3; ++si) {
-      const int s = kSpeeds[si];
+    j["best_by_bic"] = first.candidates[first.decision.best].effect.name;
+    j["runner_up"] = first.decision.runner_up >= 0 ? first.candidates[first.decision.runner_up].effect.name : "";
+    j["margin_delta_bic"] = JsonFigure(first.decision.margin);
+    j["decision"] = first.decision.reason;
+    j["objective"] = o.objective;
+    j["baseline_nrmse"] = JsonFigure(d.baseline_nrmse);
+    j["final_nrmse"] = JsonFigure(d.final_nrmse);
+    j["measured"] = o.observations.generic_string();
+    j["fit_roughness"] = o.fit_roughness;
+    j["validate_roughness"] = o.validate_roughness;
+    j["samples"] = JsonFigure(d.samples);
+    j["effective_samples"] = JsonFigure(d.effective_samples);
+    j["validation"] = Json::object();
+    for (int s : kSpeeds) {
       const auto [obs_n, pred_n] = MeanDynamic(d.observed, d.nominal, o.validate_roughness, s);
-      const auto [obs_f, pred_f] = MeanDynamic(d.observed, d.fitted, o.validate_roughness, s);
-      j += fmt::format("{}\n    \"{}mph\": {{\"within_10_nominal\": {}, \"within_10_fitted\": {}, \"within_10_dymol\": {}, "
-                       "\"mean_dynamic_measured\": {}, \"mean_dynamic_nominal\": {}, \"mean_dynamic_fitted\": {}, "
-                       "\"rms_nominal\": {}, \"rms_fitted\": {}}}",
-                       si ? "," : "", s, JsonNumber(Within10(d.nominal_validation, s)), JsonNumber(Within10(d.fitted_validation, s)),
-                       JsonNumber(kDymolWithin10[si]), JsonNumber(obs_n), JsonNumber(pred_n), JsonNumber(pred_f),
-                       JsonNumber(ScaleRms(d.observed, d.nominal, o.validate_roughness, s)),
-                       JsonNumber(ScaleRms(d.observed, d.fitted, o.validate_roughness, s)));
-      (void)obs_f;
+      const auto pred_f = MeanDynamic(d.observed, d.fitted, o.validate_roughness, s).second;
+      j["validation"][fmt::format("{}mph", s)] = {
+          {"within_10_nominal", JsonFigure(Within10(d.nominal_validation, s))},
+          {"within_10_fitted", JsonFigure(Within10(d.fitted_validation, s))},
+          {"within_10_dymol", JsonFigure(DymolWithin10(d.nominal_validation, s))},
+          {"mean_dynamic_measured", JsonFigure(obs_n)}, {"mean_dynamic_nominal", JsonFigure(pred_n)},
+          {"mean_dynamic_fitted", JsonFigure(pred_f)},
+          {"rms_nominal", JsonFigure(ScaleRms(d.observed, d.nominal, o.validate_roughness, s))},
+          {"rms_fitted", JsonFigure(ScaleRms(d.observed, d.fitted, o.validate_roughness, s))}};
     }
-    j += "\n  },\n";
-    j += fmt::format("  \"evaluations\": {},\n  \"crossings\": {},\n  \"seconds\": {},\n", d.evaluations, d.crossings, JsonNumber(d.seconds));
-    j += "  \"updated_model\": \"overlay.toml\"\n}\n";
+    j["evaluations"] = d.evaluations;
+    j["crossings"] = d.crossings;
+    j["seconds"] = JsonFigure(d.seconds);
+    j["updated_model"] = "overlay.toml";
     std::ofstream f(out.File("diagnosis.json"));
-    f << j;
+    f << JsonText(j);
   }
 
   // report.md
@@ -1157,7 +1115,7 @@ void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
       (void)ob2;
       if (!std::isfinite(ob)) continue;
       fmt::print(md, "| {} | {} mph | {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} |\n", which, s, Pct(Within10(*cn, s)),
-                 Pct(Within10(*cf, s)), which == std::string("validation") ? Pct(kDymolWithin10[si]) : "(all R)",
+                 Pct(Within10(*cf, s)), which == std::string("validation") ? Pct(DymolWithin10(*cn, s)) : "(all R)",
                  Pct1(ob), Pct1(pn), Pct1(pf), ScaleRms(d.observed, d.nominal, rough, s),
                  ScaleRms(d.observed, d.fitted, rough, s));
     }
