@@ -4,6 +4,7 @@
 //                           [--overlay OVERLAY.toml]... [--set KEY=VALUE]...
 //   vbi run OVERLAY.toml ...          the experiment the overlay file names, with it applied
 //   vbi modes BRIDGE.toml [--modes N] [--out DIR] [--force]
+//   vbi influence BRIDGE.toml [--out DIR] [--per-element N]   influence lines at every section
 //   vbi vehicle VEHICLE.toml          the assembled vehicle: masses, static loads, frequencies
 //   vbi check FILE.toml... [--overlay F]... [--set K=V]...   reads and validates data files
 //                                     (an overlay file against its experiment), every problem
@@ -40,6 +41,7 @@
 #include "vbi/studies/study_commands.hpp"
 #include "vbi/vehicle/vehicle_file.hpp"
 #include "vbi/commandline/option_checks.hpp"
+#include "influence_command.hpp"
 #include "profile_command.hpp"
 
 namespace fs = std::filesystem;
@@ -491,6 +493,7 @@ int main(int argc, char** argv) {
   synth->add_flag("--force", force, "overwrite the file");
 
   std::string profile_name;
+  CLI::App* influence = AddInfluenceCommand(app);  // its options: influence_command.cpp
   CLI::App* profile = app.add_subcommand("profile", "write and plot a road profile, its PSD against the ISO 8608 classes and its IRI");
   profile->add_option("file", file, "experiment file, or a measured-profile CSV")->required()->check(cli::ExistingFile());
   profile->add_option("--profile", profile_name, "profile name (the experiment's [[profile]] name)")
@@ -554,6 +557,7 @@ int main(int argc, char** argv) {
       return CmdDiagnose(experiment, overlay, only_runs, measured, out_dir, force, o, candidates_only);
     }
     if (profile->parsed()) return CmdProfile(file, profile_name, out_dir, profile_force);
+    if (influence->parsed()) return CmdInfluence();
     for (auto& c : study_commands)  // a study's own subcommand
       if (const auto rc = c->Run()) return *rc;
     if (synth->parsed()) {
