@@ -564,7 +564,7 @@ std::string ApplyEntry(detail::ConfigContext& ctx, const OverlayEntry& e) {
     }
     return {};
   }
-  const NodeOrigin o{e.origin, e.target, e.base};
+  const NodeOrigin o{e.origin, e.target, e.base, {}};
   const toml::table holder = ParseValueText(e.value);
   const toml::node& value = *holder.get("v");
 
