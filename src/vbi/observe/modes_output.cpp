@@ -34,7 +34,7 @@ std::vector<double> SampleStations(const BridgeSpec& spec) {
   return x;
 }
 
-void WritePlotScript(const BridgeSpec& spec, const ModalBridge& mb, int plotted, const OutputUnits& u,
+void WritePlotScript(const BridgeSpec& spec, const ModeTable& mt, int plotted, const OutputUnits& u,
                      std::ostream& gp) {
   const double Lx = u.FromSi(OutQty::kStation, spec.length());
   const int height = 60 + 110 * plotted;
@@ -60,7 +60,7 @@ void WritePlotScript(const BridgeSpec& spec, const ModalBridge& mb, int plotted,
     fmt::print(gp, "{}\n", last ? "set xlabel 'station [" + u.Symbol(OutQty::kStation) + "]'" : "unset xlabel");
     fmt::print(gp, "set label 1 \"mode {}: {:.4g} Hz\" at graph 0.995, graph 0.86 right front "
                    "boxed\n",
-               k + 1, mb.frequencies_hz()(k));
+               k + 1, mt.frequencies_hz(k));
     // (column 1: station_ft, column 2: station_m)
     fmt::print(gp, "plot 'mode_shapes.csv' skip 1 using {}:{} with lines lw 2 lc rgb '#1f5fa8'\n",
                u.si() ? 2 : 1, k + 3);
@@ -70,31 +70,56 @@ void WritePlotScript(const BridgeSpec& spec, const ModalBridge& mb, int plotted,
 
 }  // namespace
 
-void WriteModes(const BridgeSpec& spec, int n_modes, OutputDir& out, std::ostream& console,
-                UnitSystem units) {
+ModeTable ComputeModes(const BridgeSpec& spec, int n_modes) {
   const int n = n_modes > 0 ? n_modes : spec.n_modes;
   const double cutoff = n_modes > 0 ? 0.0 : spec.cutoff_hz;
   const ModalBridge mb(FeGirder(spec), n, cutoff);
   const int nm = mb.ndof();
-  const Eigen::VectorXd& f = mb.frequencies_hz();
+  ModeTable mt;
+  mt.frequencies_hz = mb.frequencies_hz();
+  mt.damping_ratios = mb.damping_ratios();
+  mt.effective_mass_fraction = mb.effective_mass_fraction();
+  mt.model = mb.fe().Describe();
+  mt.solver = mb.solver();
+  mt.cutoff_hz = cutoff;
+  // Each mode scaled to max |w| = 1 over the samples (sign kept).
+  mt.stations = SampleStations(spec);
+  const std::vector<double>& xs = mt.stations;
+  Eigen::MatrixXd& w = mt.shapes;
+  w.resize(static_cast<Eigen::Index>(xs.size()), nm);
+  for (std::size_t i = 0; i < xs.size(); ++i)
+    for (int k = 0; k < nm; ++k) w(static_cast<Eigen::Index>(i), k) = mb.ModeShape(k, xs[i]);
+  for (int k = 0; k < nm; ++k) {
+    const double peak = w.col(k).cwiseAbs().maxCoeff();
+    if (peak > 0.0) w.col(k) /= peak;
+  }
+  return mt;
+}
+
+void WriteModes(const BridgeSpec& spec, int n_modes, OutputDir& out, std::ostream& console,
+                UnitSystem units) {
+  const ModeTable mt = ComputeModes(spec, n_modes);
+  const int nm = static_cast<int>(mt.frequencies_hz.size());
+  const Eigen::VectorXd& f = mt.frequencies_hz;
+  const double cutoff = mt.cutoff_hz;
   const double L = spec.length();
 
   // Console table: frequency first.
   fmt::print(console, "Bridge \"{}\": {} span{}, {:.4g} m ({:.4g} ft)\n", spec.name,
              spec.spans.size(), spec.spans.size() == 1 ? "" : "s", L, L / unit::kFoot);
-  fmt::print(console, "Model: {}\n", mb.fe().Describe());
+  fmt::print(console, "Model: {}\n", mt.model);
   if (cutoff > 0.0)
-    fmt::print(console, "Modes: all {} below {:.4g} Hz ({})\n\n", nm, cutoff, mb.solver());
+    fmt::print(console, "Modes: all {} below {:.4g} Hz ({})\n\n", nm, cutoff, mt.solver);
   else
-    fmt::print(console, "Modes: lowest {} ({})\n\n", nm, mb.solver());
+    fmt::print(console, "Modes: lowest {} ({})\n\n", nm, mt.solver);
   fmt::print(console, "{:>10}  {:>9}  {:>13}  {:>8}  {:>7}  {:>4}\n", "f [Hz]", "T [s]",
              "eff. mass [%]", "cum. [%]", "ζ [%]", "mode");
   double cum = 0.0;
   for (int k = 0; k < nm; ++k) {
-    cum += mb.effective_mass_fraction()(k);
+    cum += mt.effective_mass_fraction(k);
     fmt::print(console, "{:>10.4f}  {:>9.5f}  {:>13.2f}  {:>8.2f}  {:>7.3f}  {:>4}\n", f(k),
-               1.0 / f(k), 100.0 * mb.effective_mass_fraction()(k), 100.0 * cum,
-               100.0 * mb.damping_ratios()(k), k + 1);
+               1.0 / f(k), 100.0 * mt.effective_mass_fraction(k), 100.0 * cum,
+               100.0 * mt.damping_ratios(k), k + 1);
   }
   fmt::print(console, "(eff. mass: share of the girder mass Σ m L moving with the mode in "
                       "uniform vertical motion)\n");
@@ -105,18 +130,12 @@ void WriteModes(const BridgeSpec& spec, int n_modes, OutputDir& out, std::ostrea
     csv << "mode,frequency_hz,period_s,damping_ratio,effective_mass_fraction\n";
     for (int k = 0; k < nm; ++k)
       fmt::print(csv, "{},{:.10g},{:.10g},{:.10g},{:.10g}\n", k + 1, f(k), 1.0 / f(k),
-                 mb.damping_ratios()(k), mb.effective_mass_fraction()(k));
+                 mt.damping_ratios(k), mt.effective_mass_fraction(k));
   }
 
-  // mode_shapes.csv: each mode scaled to max |w| = 1 over the samples (sign kept).
-  const std::vector<double> xs = SampleStations(spec);
-  Eigen::MatrixXd w(xs.size(), nm);
-  for (std::size_t i = 0; i < xs.size(); ++i)
-    for (int k = 0; k < nm; ++k) w(i, k) = mb.ModeShape(k, xs[i]);
-  for (int k = 0; k < nm; ++k) {
-    const double peak = w.col(k).cwiseAbs().maxCoeff();
-    if (peak > 0.0) w.col(k) /= peak;
-  }
+  // mode_shapes.csv
+  const std::vector<double>& xs = mt.stations;
+  const Eigen::MatrixXd& w = mt.shapes;
   {
     std::ofstream csv = out.Open("mode_shapes.csv");
     csv << "station_ft,station_m";
@@ -124,7 +143,7 @@ void WriteModes(const BridgeSpec& spec, int n_modes, OutputDir& out, std::ostrea
     csv << "\n";
     for (std::size_t i = 0; i < xs.size(); ++i) {
       fmt::print(csv, "{:.10g},{:.10g}", xs[i] / unit::kFoot, xs[i]);
-      for (int k = 0; k < nm; ++k) fmt::print(csv, ",{:.8g}", w(i, k));
+      for (int k = 0; k < nm; ++k) fmt::print(csv, ",{:.8g}", w(static_cast<Eigen::Index>(i), k));
       csv << "\n";
     }
   }
@@ -133,7 +152,7 @@ void WriteModes(const BridgeSpec& spec, int n_modes, OutputDir& out, std::ostrea
   const int plotted = std::min(nm, kMaxPlotted);
   {
     std::ofstream gp = out.Open("mode_shapes.gp");
-    WritePlotScript(spec, mb, plotted, OutputUnits(units), gp);
+    WritePlotScript(spec, mt, plotted, OutputUnits(units), gp);
   }
   const std::string failure = RunGnuplot(out.staging(), "mode_shapes.gp");
   if (failure.empty())

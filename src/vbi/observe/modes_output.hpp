@@ -13,6 +13,10 @@
 #pragma once
 
 #include <ostream>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
 
 #include "vbi/bridge/bridge_spec.hpp"
 #include "vbi/core/output.hpp"
@@ -23,6 +27,22 @@ namespace vbi {
 /// Number of intervals the deck is sampled into for mode_shapes.csv (distributed over the
 /// spans by length, at least 4 per span, so every support is a sample).
 inline constexpr int kModeShapeIntervals = 200;
+
+/// The modes of a bridge as numbers (what WriteModes writes; the Python module's vbi.modes).
+struct ModeTable {
+  Eigen::VectorXd frequencies_hz;           ///< natural frequencies [Hz], ascending
+  Eigen::VectorXd damping_ratios;           ///< modal damping ratios [-]
+  Eigen::VectorXd effective_mass_fraction;  ///< share of the girder mass Σ m L in uniform vertical motion [-]
+  std::vector<double> stations;             ///< sample stations [m] (every support among them)
+  Eigen::MatrixXd shapes;                   ///< stations × modes: deflection, positive down, max |w| = 1 per mode [-]
+  std::string model;                        ///< the FE model ("FE, 30 elements, ...")
+  std::string solver;                       ///< the eigen solver used
+  double cutoff_hz = 0;                     ///< > 0: all modes below it were asked [Hz]
+};
+
+/// The modes of `spec`: the lowest `n_modes` when n_modes > 0, otherwise the spec's own choice
+/// (its n_modes, or all below its cutoff). Throws as WriteModes.
+ModeTable ComputeModes(const BridgeSpec& spec, int n_modes);
 
 /// Writes the modes of `spec`: the lowest `n_modes` when n_modes > 0, otherwise the spec's
 /// own choice (its n_modes, or all below its cutoff). Modes from ModalBridge (Spectra).
