@@ -12,6 +12,10 @@ option(VBI_BUILD_TESTS "Build the tests" ON)
 option(VBI_BUILD_BENCH "Build the benchmarks" ON)
 option(VBI_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (tests/sanitize.sh)" OFF)
 option(VBI_FUZZ "Also build the libFuzzer targets of tests/fuzz and their tests (clang only; docs/testing.md)" OFF)
+# The Python module `vbi` (src/python, docs/python.md): AUTO builds it when pybind11 and the
+# Python headers are found, ON requires them (./setup.sh), OFF never builds it.
+set(VBI_BUILD_PYTHON AUTO CACHE STRING "Build the Python module: AUTO, ON or OFF")
+set_property(CACHE VBI_BUILD_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 # --- Sanitizers: ASan + UBSan, plus float-cast-overflow (GCC's `undefined` group leaves it
 # out); any report aborts the process, so a test with a report fails (docs/testing.md). The
@@ -58,6 +62,27 @@ find_library(SUNDIALS_SUNLINSOLDENSE_LIB sundials_sunlinsoldense)
 find_library(SUNDIALS_SUNMATRIXDENSE_LIB sundials_sunmatrixdense)
 if(NOT SUNDIALS_INCLUDE_DIR OR NOT SUNDIALS_CVODE_LIB OR NOT SUNDIALS_NVECSERIAL_LIB)
   message(FATAL_ERROR "vbi needs SUNDIALS (CVODE): install it with  apt-get install libsundials-dev")
+endif()
+
+# --- Python: pybind11 from Debian, for the interpreter Python3_EXECUTABLE names (./setup.sh
+# passes the system one, /usr/bin/python3, whose numpy/pytest/scipy come from Debian too). The
+# static layers are then compiled position-independent, to link into the module
+# (docs/performance.md: the crossing benchmark with and without).
+set(VBI_PYTHON OFF)
+if(NOT VBI_BUILD_PYTHON STREQUAL "OFF" AND NOT VBI_SANITIZE AND NOT VBI_FUZZ)
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(VBI_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  elseif(VBI_BUILD_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "VBI_BUILD_PYTHON=ON needs Python 3 with its headers and pybind11: install them "
+                        "with  apt-get install python3-dev python3-pybind11 python3-numpy  (or run ./setup.sh)")
+  else()
+    message(STATUS "Python module skipped: apt-get install python3-dev python3-pybind11 python3-numpy")
+  endif()
 endif()
 
 # --- The library: one static library per layer (folder of src/vbi), each linking only the
@@ -156,6 +181,11 @@ add_executable(vbi_cli ${VBI_APP_SOURCES})
 set_target_properties(vbi_cli PROPERTIES OUTPUT_NAME vbi)
 target_include_directories(vbi_cli SYSTEM PRIVATE ${CLI11_INCLUDE_DIR})
 target_link_libraries(vbi_cli PRIVATE vbi)
+
+# --- The Python module (build/python/vbi; PYTHONPATH=build/python).
+if(VBI_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 if(VBI_BUILD_TESTS)
   enable_testing()

@@ -8,7 +8,9 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(cmake make g++ libceres-dev libeigen3-dev libsundials-dev libspectra-dev libtomlplusplus-dev nlohmann-json3-dev
-          libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox)
+          libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox
+          python3 python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib
+          python3-scipy python3-pandas)
 # Only for the fuzz build (tests/fuzz.sh): clang, and the package of libclang_rt.fuzzer.
 [ "${1:-}" = "--fuzz-deps" ] && PACKAGES+=(clang-14 libclang-rt-14-dev)
 
@@ -26,7 +28,10 @@ fi
 
 [ "${1:-}" = "--fuzz-deps" ] && exit 0
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > build.log 2>&1 || { cat build.log; exit 1; }
+# The Python module (docs/python.md) for the system interpreter, whose numpy, pytest, scipy,
+# matplotlib and pandas are the Debian packages above (a pyenv or venv python3 on PATH has not).
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DVBI_BUILD_PYTHON=ON -DPython3_EXECUTABLE=/usr/bin/python3 \
+      > build.log 2>&1 || { cat build.log; exit 1; }
 cmake --build build -j"$(nproc)" >> build.log 2>&1 || { tail -50 build.log; exit 1; }
 echo "setup: built build/vbi (log: build.log)"
 
