@@ -46,3 +46,8 @@ endif()
 
 # The fuzz targets' corpus replay (every build) and the libFuzzer runs (VBI_FUZZ=ON).
 add_subdirectory(fuzz)
+
+# The Python module's tests (pytest) and examples (experiments/python/*.py), when it is built.
+if(VBI_PYTHON)
+  add_subdirectory(python)
+endif()

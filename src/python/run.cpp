@@ -62,7 +62,8 @@ py::array Column(py::object self, const std::string& stem) {
   return View(self, {h.nrows()}, {stride}, h.data.data() + c);
 }
 
-// Per-tyre / per-gauge metric vectors as {id: value}; ids are the channel prefixes (W1R, G1).
+// Per-tyre / per-gauge metric vectors as {name: value}: tyre names as summary.csv has them
+// ("1R"; its channel is W1R_force), gauge names ("G1").
 py::dict ByName(const std::vector<std::string>& names, const std::vector<double>& v) {
   py::dict d;
   for (std::size_t i = 0; i < v.size() && i < names.size(); ++i) d[py::str(names[i])] = v[i];
@@ -74,12 +75,12 @@ py::dict Metrics(const Run& r) {
   const RunMetrics& m = r.outcome.metrics;
   const VehicleModel& v = r.model->VehicleOf(r.outcome.spec);
   std::vector<std::string> tyres, gauges;
-  for (const auto& t : v.tyres()) tyres.push_back("W" + t.name);
+  for (const auto& t : v.tyres()) tyres.push_back(t.name);
   for (const auto& g : r.model->bridge_spec.gauges) gauges.push_back(g.name);
   py::dict d;
   d["peak_wheel_force_ratio"] = m.peak_wheel_force_ratio;
   d["peak_wheel_force"] = m.peak_wheel_force;
-  d["peak_wheel"] = m.peak_wheel.empty() ? std::string() : "W" + m.peak_wheel;
+  d["peak_wheel"] = m.peak_wheel;
   d["peak_wheel_station"] = m.peak_wheel_station;
   d["peak_deck_force_ratio"] = m.peak_deck_force_ratio;
   d["peak_deflection"] = m.peak_deflection;
