@@ -9,7 +9,9 @@ record=False, as `vbi bench`) timed in rounds that alternate `vbi bench --repeat
 integration's wall time, RunOne) and R calls of exp.run(name, record=False) (Python: the whole
 call, run lookup, crossing set-up and binding included), modal and FE forms; best and median of
 the rounds' means. scaling: N recorded crossings (exp.run with metrics, modal form) by a
-ThreadPoolExecutor of 1 and of 2 threads; speed-up and efficiency = t1 / (2 t2).
+ThreadPoolExecutor of 1 and of 2 threads; speed-up and efficiency = t1 / (2 t2), and the CPU
+time (user + system) each loop took: equal CPU times mean the threads do not slow each other
+(no lock, no GIL held), whatever else runs on the machine.
 """
 import argparse
 import os
@@ -48,17 +50,20 @@ def overhead(args):
 def scaling(args):
     exp = vbi.load(EXPERIMENT, set={"experiment.solver.bridge_form": "modal"})
     exp.run(RUN)  # warm
-    times = {}
+    times, load = {}, os.getloadavg()
     for threads in (1, 2):
-        t0 = time.perf_counter()
+        c0, t0 = os.times(), time.perf_counter()
         with ThreadPoolExecutor(threads) as pool:
-            peaks = list(pool.map(lambda _: exp.run(RUN).metrics["peak_wheel_force_ratio"], range(args.crossings)))
+            peaks = list(pool.map(lambda _: exp.run(RUN, record=args.record).peak_force_ratio, range(args.crossings)))
         times[threads] = time.perf_counter() - t0
+        c1 = os.times()
+        cpu = c1.user - c0.user + c1.system - c0.system
         assert len(set(peaks)) == 1  # every crossing the same
-        print("%d thread%s: %d crossings in %.2f s (%.2f ms each)"
-              % (threads, "" if threads == 1 else "s", args.crossings, times[threads], 1e3 * times[threads] / args.crossings))
+        print("%d thread%s: %d crossings in %.2f s (%.2f ms each), CPU %.2f s (system %.2f s)"
+              % (threads, "" if threads == 1 else "s", args.crossings, times[threads],
+                 1e3 * times[threads] / args.crossings, cpu, c1.system - c0.system))
     s = times[1] / times[2]
-    print("speed-up %.2f, efficiency %.0f %% (load average before: %s)" % (s, 50 * s, os.getloadavg()))
+    print("speed-up %.2f, efficiency %.0f %% (load average before: %.2f %.2f %.2f)" % ((s, 50 * s) + load))
 
 
 parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -66,5 +71,6 @@ parser.add_argument("what", choices=["overhead", "scaling"])
 parser.add_argument("--repeat", type=int, default=40)
 parser.add_argument("--rounds", type=int, default=5)
 parser.add_argument("--crossings", type=int, default=1000)
+parser.add_argument("--solve-only", dest="record", action="store_false", help="scaling: record=False")
 a = parser.parse_args()
 overhead(a) if a.what == "overhead" else scaling(a)
