@@ -247,11 +247,13 @@ void BindExperiment(py::module_& m) {
         for (const auto& t : v.tyres()) n.push_back(t.name);
         return n;
       }, "tyre names (\"1R\"; the channel of tyre 1R is W1R_force)")
-      .def_property_readonly("static_loads", [](const VehicleModel& v) {
-        Eigen::VectorXd p(v.ntyres());
-        for (int i = 0; i < v.ntyres(); ++i) p(i) = v.tyres()[static_cast<std::size_t>(i)].static_load;
-        return p;
-      }, "static tyre loads [N], in the order of tyres")
+      .def_property_readonly("static_loads", &VehicleModel::StaticTyreLoads,
+                             "static tyre forces on a flat road [N], in the order of tyres")
+      .def_property_readonly("dof_names", &VehicleModel::dof_names, "coordinates (\"body.bounce\", \"1R.bounce\")")
+      .def_property_readonly("M", &VehicleModel::M, "mass matrix [kg, kg m^2], ndof x ndof (read-only view)")
+      .def_property_readonly("C", &VehicleModel::C, "damping matrix of the links [N s/m, ...]")
+      .def_property_readonly("K", &VehicleModel::K, "stiffness matrix of the links [N/m, ...] (tyres are external forces)")
+      .def_property_readonly("B", &VehicleModel::B, "tyre rows: tyre i's point motion = B[i] @ u")
       .def_property_readonly("natural_frequencies_hz", &VehicleModel::NaturalFrequenciesHz, "on rigid ground [Hz]")
       .def("__repr__", [](const VehicleModel& v) {
         return fmt::format("<vbi.Vehicle {}: {} dof, {} tyres>", v.name(), v.ndof(), v.ntyres());
@@ -308,6 +310,16 @@ void BindExperiment(py::module_& m) {
         // (aliasing: the vehicle keeps the model alive; nothing bound changes it)
         return std::shared_ptr<VehicleModel>(std::const_pointer_cast<StudyModel>(m), m->vehicle.get());
       }, "the default vehicle, assembled (vbi.Vehicle)")
+      .def_property_readonly("bridge_matrices", [](const Experiment& e) -> py::object {
+        const auto m = e.model();
+        if (!m->experiment.has_bridge()) return py::none();
+        return py::make_tuple(m->bridge->M(), m->bridge->C(), m->bridge->K());
+      }, "(M, C, K) of the bridge as modelled (its form: FE or modal), scipy.sparse, SI; None without a bridge")
+      .def_property_readonly("bridge_model", [](const Experiment& e) -> py::object {
+        const auto m = e.model();
+        if (!m->experiment.has_bridge()) return py::none();
+        return py::str(m->bridge->Describe());
+      }, "the bridge as modelled, in words (\"modal, 10 modes (...) of FE, ...\")")
       .def_property_readonly("bridge_frequencies_hz", [](const Experiment& e) { return e.model()->bridge_frequencies_hz; },
                              "lowest natural frequencies of the bridge as modelled [Hz]")
       .def_property_readonly("output_units", [](const Experiment& e) {

@@ -183,6 +183,23 @@ def test_an_overlay_file_loads_its_experiment(tmp_path):
     assert vbi.load(EXPERIMENT, overlay=overlay).bridge.damping_ratio == pytest.approx(0.04)
 
 
+def test_models_as_numpy():
+    exp = vbi.load(EXPERIMENT)
+    v = exp.vehicle
+    assert v.M.shape == v.K.shape == v.C.shape == (v.ndof, v.ndof) and len(v.dof_names) == v.ndof
+    assert np.all(np.linalg.eigvalsh(v.M) > 0) and not v.M.flags.writeable
+    assert v.static_loads.sum() == pytest.approx(24000 * 4.4482216152605, rel=0.01)  # the 24-kip truck
+    M, C, K = exp.bridge_matrices
+    assert M.shape == K.shape == (58, 58) and exp.bridge_model.startswith("FE, 30 elements")
+    modal = vbi.load(EXPERIMENT, set={"experiment.solver.bridge_form": "modal"})
+    M, C, K = modal.bridge_matrices
+    # modal form: M = I, K = diag(omega^2) at the modes' frequencies
+    np.testing.assert_allclose(M.toarray(), np.eye(10), atol=1e-12)
+    np.testing.assert_allclose(np.sqrt(K.diagonal()) / (2 * np.pi), vbi.modes(modal.bridge).frequencies_hz, rtol=1e-9)
+    assert exp.bridge.length == pytest.approx(sum(s.length for s in exp.bridge.spans))
+    assert [round(g.station, 6) for g in exp.bridge.gauges] == [round(g.station, 6) for g in vbi.load_bridge("bridges/brushy_creek.toml").gauges]
+
+
 def test_modes_are_what_vbi_modes_writes(tmp_path):
     exp = vbi.load(EXPERIMENT)
     modes = vbi.modes(exp.bridge)
