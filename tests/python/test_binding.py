@@ -148,6 +148,9 @@ def test_values_numbers_and_dicts_and_unset():
 
 
 def test_load_errors_are_located_and_never_crash(tmp_path):
+    assert issubclass(vbi.InputError, ValueError) and issubclass(vbi.SolverError, RuntimeError)
+    with pytest.raises(TypeError):
+        vbi.Experiment()  # made by vbi.load only
     with pytest.raises(vbi.InputError, match="no_such.toml: file does not exist"):
         vbi.load("no_such.toml")
     with pytest.raises(vbi.InputError, match="is a folder"):
