@@ -3,7 +3,7 @@
 # built for (Python3_EXECUTABLE: /usr/bin/python3 from ./setup.sh), the module from the build
 # tree, a non-interactive Matplotlib backend and no bytecode or pytest cache in the sources.
 set(VBI_PY_ENV "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1"
-               "VBI_CLI=$<TARGET_FILE:vbi_cli>" "VBI_TEST_OUT=${CMAKE_BINARY_DIR}/python_tests")
+               "VBI_CLI=$<TARGET_FILE:vbi_cli>")
 add_test(NAME python/pytest
          COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
