@@ -177,6 +177,13 @@ def test_load_errors_are_located_and_never_crash(tmp_path):
         vbi.load(EXPERIMENT, overlay="no_overlay.toml")
 
 
+@pytest.mark.parametrize("experiment", sorted(str(p.relative_to(ROOT)) for p in (ROOT / "experiments").glob("*.toml")))
+def test_every_shipped_experiment_loads(experiment):
+    """Each, with its studies (the plug-ins registered in the module too: IH-35, approach bumps)."""
+    exp = vbi.load(experiment)
+    assert exp.runs and exp.name and exp.vehicle.ndof > 0
+
+
 def test_an_overlay_file_loads_its_experiment(tmp_path):
     overlay = tmp_path / "damped.toml"
     overlay.write_text('schema = 1\nkind = "overlay"\nexperiment = "%s"\n[set]\n"bridge.damping.ratio" = "4 %%"\n'
