@@ -57,6 +57,10 @@ void BindDiagnose(py::module_& m) {
       .def_readonly("final_nrmse", &Diagnosis::final_nrmse, "NRMSE with the named effect [-]")
       .def_property_readonly("margin", [](const Diagnosis& d) { return d.decision.margin; }, "ΔBIC of the runner-up [-]")
       .def_property_readonly("reason", [](const Diagnosis& d) { return d.decision.reason; })
+      .def_property_readonly("suggested", [](const Diagnosis& d) -> py::object {
+        if (d.decision.suggested < 0) return py::none();
+        return Candidate(d.candidates[static_cast<std::size_t>(d.decision.suggested)]);
+      }, "the candidate suggested, not named (beats none by the BIC margin, not by the model-form floor); None")
       .def_property_readonly("candidates", [](const Diagnosis& d) {
         py::list l;
         for (const auto& c : d.candidates) l.append(Candidate(c));

@@ -239,6 +239,7 @@ def test_diagnose_from_a_table_is_the_diagnosis_from_its_file():
     as_dict = vbi.diagnose(exp, measured={"N_30mph": {c: table[c].to_numpy() for c in table.columns}}, candidates=only)
     assert as_dict.final_nrmse == pytest.approx(from_file.final_nrmse, rel=1e-6)
     assert from_file.final_nrmse < 0.05 < from_file.baseline_nrmse
+    assert from_file.suggested is None  # named: nothing merely suggested
     assert from_file.updated_model.overlay == from_file.updated_overlay
     assert '"effect": "suspension_friction"' in from_file.json()
     # A table's problem is located in the table, as a file's is in the file.
