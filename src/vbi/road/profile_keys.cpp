@@ -14,6 +14,7 @@ constexpr KeyDoc kProfile[] = {
     {"profile[].feature[].length", "length", "required", "board/sine/ramp: length along the road; iso8608: length of the generated road"},
     {"profile[].feature[].file", "file", "required", "measured: a measured-profile CSV (below), relative to the experiment file"},
     {"profile[].feature[].offset", "length", "0", "measured: route station of the file's station 0"},
+    {"profile[].feature[].scale", "dimensionless value", "1", "measured: the file's elevations times this factor (e.g. a roughness amplitude fitted by a diagnosis), >= 0"},
     {"profile[].feature[].class", "string", "— (or `gd_n0`)", "iso8608: roughness class `\"A\"`..`\"H\"` (its geometric mean Gd(n0))"},
     {"profile[].feature[].gd_n0", "displacement PSD Gd(n) (length^3)", "— (or `class`)", "iso8608: Gd at n0 = 0.1 cycles/m"},
     {"profile[].feature[].waviness", "number", "2", "iso8608: waviness w, Gd(n) = Gd(n0)(n/n0)^-w, in (0, 6]"},

@@ -148,6 +148,7 @@ ProfileFeature ReadFeature(const ConfigTable& t) {
 
   if (f.kind == "measured") {
     f.s0 = t.QuantityOr("offset", dim::kLength, 0.0);
+    f.scale = t.QuantityOr("scale", dim::kNone, 1.0, Check::kNonNegative);
     std::filesystem::path p = t.Path("file");
     std::error_code ec;
     if (p.empty() || !std::filesystem::exists(p, ec)) return f;  // Path() reported it
@@ -160,6 +161,7 @@ ProfileFeature ReadFeature(const ConfigTable& t) {
       ProfileSamples samples = ReadProfileCsv(p);
       f.s = std::move(samples.s);
       f.z = std::move(samples.z);
+      for (double& z : f.z) z *= f.scale;
     } catch (const InputError& e) {
       std::string lines = e.what();
       for (std::size_t i = 0; (i = lines.find('\n', i)) != std::string::npos; i += 3)

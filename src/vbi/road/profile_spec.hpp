@@ -21,6 +21,7 @@
 //   path = "left"
 //   file = "profiles/natural_left.csv"   # relative to the TOML file's folder
 //   offset = "20 ft"                     # optional: added to the file's stations
+//   scale = "120 %"                      # optional: the file's elevations times this factor
 //   [[profile.feature]]
 //   kind = "iso8608"            # a random road (iso8608.hpp, docs/profiles.md)
 //   class = "B"                 # "A".."H" (Gd(n0) = the class's geometric mean), or
@@ -80,6 +81,7 @@ struct ProfileFeature {
   std::vector<double> z_right;  ///< iso8608: right-track elevations [m] (z holds the left track)
   Iso8608Params iso;            ///< iso8608: what was asked for
   std::string origin;         ///< "file:line: profile[i].feature[j]" (for later errors), or ""
+  double scale = 1.0;         ///< measured: the factor the file's elevations are multiplied by (z holds them scaled) [-]
   bool by_program = false;    ///< set by a program's overlay (a diagnosis candidate), not typed
 };
 

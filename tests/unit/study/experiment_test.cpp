@@ -326,3 +326,38 @@ TEST(ExperimentErrors, AnEmptyFileSaysSo) {
 
 }  // namespace
 }  // namespace vbi
+
+namespace vbi {
+namespace {
+
+// A measured feature's `scale` multiplies the file's elevations (the IH-35 diagnosis's
+// roughness_amplitude sets it in memory instead of writing scaled copies of the file).
+TEST(Experiment, MeasuredFeatureScaleMultipliesTheElevations) {
+  const std::string feature = R"([[profile.feature]]
+kind = "board"
+path = "both"
+position = "110 ft"
+length = "24 in"
+height = "0.75 in")";
+  const std::string measured = R"([[profile.feature]]
+kind = "measured"
+path = "left"
+file = "data/ih35_r1_standin_left.csv")";
+  const ExperimentSpec one = ParseExperiment(Replace(kBase, feature, measured), kName);
+  const ExperimentSpec half = ParseExperiment(Replace(kBase, feature, measured + "\nscale = \"50 %\""), kName);
+  const auto& a = one.Profile("N").features.at(0);
+  const auto& b = half.Profile("N").features.at(0);
+  ASSERT_EQ(a.z.size(), b.z.size());
+  ASSERT_GT(a.z.size(), 10u);
+  double largest = 0;
+  for (std::size_t i = 0; i < a.z.size(); ++i) {
+    EXPECT_DOUBLE_EQ(b.z[i], 0.5 * a.z[i]) << i;
+    largest = std::max(largest, std::abs(a.z[i]));
+  }
+  EXPECT_GT(largest, 0.0);
+  EXPECT_EQ(b.scale, 0.5);
+  EXPECT_THROW(ParseExperiment(Replace(kBase, feature, measured + "\nscale = \"-10 %\""), kName), InputError);
+}
+
+}  // namespace
+}  // namespace vbi

@@ -694,7 +694,7 @@ struct CdfGroup {
 };
 
 // Writes cdf_<tag>.csv (+ .gp, .svg); returns a line for the report.
-std::string WriteCdf(const Ih35Comparison& c, int speed, OutputDir& out) {
+std::string WriteCdf(const Ih35Comparison& c, int speed, OutputDir& out, const std::string& dir) {
   const std::string tag = speed == 0 ? "all" : fmt::format("{}mph", speed);
   std::vector<CdfGroup> groups{{"I-V", "all", {}, {}}};
   for (const std::string& k : kClasses) groups.push_back({k, k, {}, {}});
@@ -716,7 +716,7 @@ std::string WriteCdf(const Ih35Comparison& c, int speed, OutputDir& out) {
   const int top = std::max(100, int(std::ceil(xmax / 10.0)) * 10);
   const std::string csv_name = "cdf_" + tag + ".csv";
   {
-    std::ofstream os = out.Open(csv_name);
+    std::ofstream os = out.Open(dir + csv_name);
     os << "abs_dynamic_component_pct";
     for (const CdfGroup& g : groups) os << ",pred_" << g.column << ",obs_" << g.column;
     os << '\n';
@@ -746,7 +746,7 @@ std::string WriteCdf(const Ih35Comparison& c, int speed, OutputDir& out) {
   const int ncols = std::min<int>(3, drawn.size());
   const int nrows = (int(drawn.size()) + ncols - 1) / ncols;
   {
-    std::ofstream gp = out.Open(gp_name);
+    std::ofstream gp = out.Open(dir + gp_name);
     fmt::print(gp, "# {} — written by vbi (IH-35 comparison); run: gnuplot {}\n", gp_name, gp_name);
     fmt::print(gp, "set terminal svg size {},{} dynamic enhanced font 'Helvetica,10' "
                    "background rgb 'white'\n", 380 * ncols, 60 + 300 * nrows);
@@ -770,32 +770,33 @@ std::string WriteCdf(const Ih35Comparison& c, int speed, OutputDir& out) {
     }
     fmt::print(gp, "unset multiplot\n");
   }
-  const std::string failure = RunGnuplot(out.staging(), gp_name);
+  const std::string failure = RunGnuplot(out.staging() / dir, gp_name);
   return failure.empty() ? fmt::format("![{}]({})", svg, svg)
                          : fmt::format("{} skipped: {} ({} is written)", svg, failure, gp_name);
 }
 
 }  // namespace
 
-void WriteIh35Comparison(const Ih35Comparison& c, OutputDir& out, std::ostream& md) {
+void WriteIh35Comparison(const Ih35Comparison& c, OutputDir& out, std::ostream& md, const std::string& folder) {
+  const std::string dir = folder.empty() ? "" : folder + "/";  // (file names below are in it)
   {
-    std::ofstream os = out.Open("table10.csv");
+    std::ofstream os = out.Open(dir + "table10.csv");
     WriteTable(c.table10, os);
   }
   {
-    std::ofstream os = out.Open("table11.csv");
+    std::ofstream os = out.Open(dir + "table11.csv");
     WriteTable(c.table11, os);
   }
   {
-    std::ofstream os = out.Open("table10_report.csv");
+    std::ofstream os = out.Open(dir + "table10_report.csv");
     WriteTableReport(c.table10, c.report_table10, os);
   }
   {
-    std::ofstream os = out.Open("table11_report.csv");
+    std::ofstream os = out.Open(dir + "table11_report.csv");
     WriteTableReport(c.table11, c.report_table11, os);
   }
   {
-    std::ofstream os = out.Open("readings.csv");
+    std::ofstream os = out.Open(dir + "readings.csv");
     os << "observation,base,within_10_10mph,within_10_30mph,within_10_60mph,within_10_all\n";
     for (const Ih35Reading& r : c.readings)
       os << ToString(r.options.observation) << ',' << ToString(r.options.base) << ','
@@ -803,7 +804,7 @@ void WriteIh35Comparison(const Ih35Comparison& c, OutputDir& out, std::ostream& 
          << Num(r.pct_within_10[2]) << ',' << Num(r.pct_within_10_all) << '\n';
   }
   {
-    std::ofstream os = out.Open("cells.csv");
+    std::ofstream os = out.Open(dir + "cells.csv");
     os << "roughness,speed_mph,vehicle_class,axle,tandem,scale,obs_rep1_lbf,obs_rep2_lbf,"
           "obs_rep3_lbf,observed_static_lbf,observed_lbf,predicted_min_lbf,predicted_max_lbf,"
           "predicted_static_lbf,difference_pct,class\n";
@@ -823,7 +824,7 @@ void WriteIh35Comparison(const Ih35Comparison& c, OutputDir& out, std::ostream& 
     }
   }
   {
-    std::ofstream os = out.Open("scale_means.csv");
+    std::ofstream os = out.Open(dir + "scale_means.csv");
     os << "roughness,speed_mph,vehicle_class,axle,scale,predicted_mean_lbf,predicted_static_lbf,"
           "predicted_dynamic_pct,observed_dynamic_pct,observed_status,observed_recomputed_pct,"
           "difference_pct\n";
@@ -839,7 +840,7 @@ void WriteIh35Comparison(const Ih35Comparison& c, OutputDir& out, std::ostream& 
     }
   }
   std::vector<std::string> figures;
-  for (int s : {10, 30, 60, 0}) figures.push_back(WriteCdf(c, s, out));
+  for (int s : {10, 30, 60, 0}) figures.push_back(WriteCdf(c, s, out, dir));
 
   // ---- The report section.
   auto report_within = [&](int speed) {

@@ -201,6 +201,8 @@ Ih35Comparison CompareIh35(const std::vector<WheelLoadPrediction>& predictions,
 ///                        each class (Figs 59–64 are cdf_all); .gp scripts and .svg figures
 /// and to `markdown` a report section: the goal line, our Table 10 and 11 beside the report's,
 /// the readings, the dynamic-component means and the figures.
-void WriteIh35Comparison(const Ih35Comparison& c, OutputDir& out, std::ostream& markdown);
+/// `folder` (relative, "" = the top): the sub-folder of `out` the files go into.
+void WriteIh35Comparison(const Ih35Comparison& c, OutputDir& out, std::ostream& markdown,
+                         const std::string& folder = "");
 
 }  // namespace vbi

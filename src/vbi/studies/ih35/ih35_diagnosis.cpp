@@ -10,7 +10,6 @@
 #include <numeric>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -141,7 +140,7 @@ ModelOverlay ScaleBoards(const std::vector<std::size_t>& nfeat, const std::vecto
   return o;
 }
 
-std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path& tmp) {
+std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m) {
   std::vector<CandidateEffect> c;
   const std::string origin = "vbi diagnose --measured-scales";
   c.push_back({"none", "the model as it is", {}, [](const std::vector<double>&) { return ModelOverlay{}; }});
@@ -247,14 +246,14 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
                    return o;
                  }});
   }
-  // Amplitude of the natural profile: every measured feature's elevations times a factor.
-  struct Measured { std::size_t p, f; ProfileSamples samples; std::string stem; };
+  // Amplitude of the natural profile: every measured feature's elevations times a factor, set
+  // in memory as the feature's `scale` (no scaled copy of a file anywhere).
+  struct Measured { std::size_t p, f; double scale; };
   std::vector<Measured> measured;
   for (std::size_t p = 0; p < m.experiment.profiles.size(); ++p)
     for (std::size_t f = 0; f < m.experiment.profiles[p].features.size(); ++f) {
       const auto& ft = m.experiment.profiles[p].features[f];
-      if (ft.kind != "measured") continue;
-      measured.push_back({p, f, {ft.s, ft.z}, ft.file.stem().string()});
+      if (ft.kind == "measured") measured.push_back({p, f, ft.scale});
     }
   if (!measured.empty()) {
     c.push_back({"roughness_amplitude",
@@ -262,21 +261,9 @@ std::vector<CandidateEffect> ScaleCandidates(const StudyModel& m, const fs::path
                  {{"factor", "-", 1, 0.25, 3.0, 1.0}},
                  [=](const std::vector<double>& x) {
                    ModelOverlay o;
-                   for (const auto& mf : measured) {
-                     const fs::path f = tmp / fmt::format("{}_x{:.6f}.csv", mf.stem, x[0]);
-                     if (!fs::exists(f)) {
-                       fs::create_directories(tmp);
-                       std::ofstream out(f.string() + ".part");
-                       out << "# " << mf.stem << " elevations x " << Num(x[0]) << " (vbi diagnose roughness_amplitude)\n";
-                       out << "station_m,elevation_m\n";
-                       for (std::size_t i = 0; i < mf.samples.s.size(); ++i)
-                         out << fmt::format("{:.9g},{:.9g}\n", mf.samples.s[i], x[0] * mf.samples.z[i]);
-                       out.close();
-                       fs::rename(f.string() + ".part", f);
-                     }
-                     o.Set(fmt::format("experiment.profile[{}].feature[{}].file", mf.p, mf.f),
-                           "\"" + f.generic_string() + "\"", origin);
-                   }
+                   for (const auto& mf : measured)
+                     o.Set(fmt::format("experiment.profile[{}].feature[{}].scale", mf.p, mf.f),
+                           fmt::format("\"{:.8g} %\"", 100 * mf.scale * x[0]), origin);
                    return o;
                  }});
   }
@@ -404,16 +391,6 @@ std::pair<double, double> MeanDynamic(const std::map<ScaleCellKey, ScaleObservat
   }
   return {Mean(o), Mean(p)};
 }
-
-void CopyTree(const fs::path& from, const fs::path& to) {
-  fs::create_directories(to);
-  for (const auto& e : fs::directory_iterator(from)) {
-    if (e.path().filename() == OutputDir::kMarker) continue;
-    if (e.is_directory()) CopyTree(e.path(), to / e.path().filename());
-    else fs::copy_file(e.path(), to / e.path().filename(), fs::copy_options::overwrite_existing);
-  }
-}
-
 
 }  // namespace
 
@@ -640,13 +617,12 @@ Ih35Diagnosis DiagnoseIh35(const fs::path& experiment, const ModelOverlay& base,
   d.samples = static_cast<double>(o.objective == "cells" ? cells.size() : groups.size());
   d.baseline_nrmse = nrmse_of(residual_of(d.nominal));
 
-  const fs::path tmp = fs::temp_directory_path() / fmt::format("vbi_ih35_{}", ::getpid());
   ModelOverlay current = base;
   std::set<std::string> used;
   for (int round = 0; round < std::max(1, o.max_effects); ++round) {
     StudyModel m = LoadStudy(experiment, o.overrides, current);
     Ih35Round R;
-    std::vector<CandidateEffect> candidates = ScaleCandidates(m, tmp);
+    std::vector<CandidateEffect> candidates = ScaleCandidates(m);
     if (round == 0) CheckCandidateNames(o.only_candidates, candidates);
     for (auto& eff : candidates) {
       if (used.count(eff.name) || !eff.not_applicable.empty() || !CandidateSelected(o.only_candidates, eff.name))
@@ -826,44 +802,27 @@ std::string WriteByScale(const Ih35Diagnosis& d, OutputDir& out) {
 
 void WriteIh35Diagnosis(const Ih35Diagnosis& d, OutputDir& out) {
   const auto& o = d.options;
-  // The comparisons, each into its own sub-folder.
-  const fs::path tmp = fs::temp_directory_path() / fmt::format("vbi_ih35_out_{}", ::getpid());
+  // The comparisons, each into its own sub-folder of the output.
   auto sub = [&](const Ih35Comparison& c, const std::string& name) {
-    const fs::path t = tmp / name;
     std::stringstream md;
-    {
-      OutputDir od(t, true);
-      WriteIh35Comparison(c, od, md);
-      od.Commit();
-    }
-    CopyTree(t, out.File(name + "/x").parent_path());
-    fs::remove_all(t);
+    WriteIh35Comparison(c, out, md, name);
     return md.str();
   };
   const std::string md_nf = sub(d.nominal_fit, "nominal/fit");
   const std::string md_nv = sub(d.nominal_validation, "nominal/validation");
   const std::string md_ff = sub(d.fitted_fit, "fitted/fit");
   const std::string md_fv = sub(d.fitted_validation, "fitted/validation");
-  fs::remove_all(tmp);
 
-  // The overlay: scaled profile files (roughness_amplitude) are copied beside it.
+  // The overlay (every change in memory: no file of its own).
   ModelOverlay ov;
   ov.set_experiment(d.updated_overlay.experiment().empty() ? fs::absolute(d.experiment) : d.updated_overlay.experiment());
   ov.set_description("vbi diagnose --measured-scales: the named effect(s) " +
                      (d.effects.empty() ? std::string("none") : fmt::format("{}", fmt::join(d.effects, " + "))));
   for (const auto& e : d.updated_overlay.entries()) {
-    std::string v = e.value;
-    if (e.key.size() > 5 && e.key.substr(e.key.size() - 5) == ".file" && v.size() > 2 && v.front() == '"') {
-      const fs::path src = v.substr(1, v.size() - 2);
-      if (fs::exists(src) && src.is_absolute()) {
-        fs::copy_file(src, out.File("profiles/" + src.filename().string()), fs::copy_options::overwrite_existing);
-        v = "\"profiles/" + src.filename().string() + "\"";
-      }
-    }
     if (e.unset)
       ov.Unset(e.FullKey(), e.origin);
     else
-      ov.Set(e.FullKey(), v, e.origin);
+      ov.Set(e.FullKey(), e.value, e.origin);
   }
   {
     // experiment relative to the output folder's target
