@@ -1,7 +1,7 @@
 // parallel.hpp — the one thread pool of vbi: independent tasks 0..n−1 side by side.
 //
 // Every parallel loop (the runs of a study, the time-series files of its output, the samples
-// of `vbi impact`) goes through ParallelFor, so the rules are the same everywhere: `threads`
+// of a Monte Carlo study) goes through ParallelFor, so the rules are the same everywhere: `threads`
 // workers (0 = one per core), the calling thread being one of them; tasks are taken in index
 // order; the first exception stops the taking of new tasks and is rethrown once every worker
 // has finished its task in hand. Results must not depend on which worker ran a task (each

@@ -1,5 +1,5 @@
 // candidate_fit.hpp — the part of a diagnosis that is the same whatever is compared (a time
-// history in `vbi diagnose`, the IH-35 scale cells in a study's diagnosis): which candidates
+// history in `vbi diagnose`, a study's own cells in its diagnosis): which candidates
 // are tried, and how one candidate is fitted — the start chosen among its own start, a coarse
 // grid over its first parameter and the candidate's extra starts by the sum of squares (the
 // misfit of a nonlinear effect can have shallow side minima), then the bounded least-squares

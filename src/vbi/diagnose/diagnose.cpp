@@ -482,15 +482,28 @@ Diagnosis Diagnose(const fs::path& experiment, const ModelOverlay& base,
 }
 
 namespace {
-// "ratio = 4.907 ± 1.3 %, ..." of a fitted candidate.
-std::string ParameterText(const CandidateOutcome& c) {
+// "ratio = 4.907 ± 1.3 %, ..." of a fitted candidate ("" without parameters); `mark` follows
+// each parameter (the report's table: " (at bound)").
+std::string ParameterText(const CandidateOutcome& c, const char* mark = "") {
   std::string ps;
   for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k)
-    ps += fmt::format("{}{} = {:.4g} ± {:.2g} {}", k ? ", " : "", c.effect.parameters[k].name,
+    ps += fmt::format("{}{} = {:.4g} ± {:.2g} {}{}", k ? ", " : "", c.effect.parameters[k].name,
                       c.fit.x[k] * c.effect.parameters[k].display,
                       k < c.fit.sigma.size() ? c.fit.sigma[k] * c.effect.parameters[k].display : NAN,
-                      c.effect.parameters[k].unit);
-  return ps.empty() ? "no parameter" : ps;
+                      c.effect.parameters[k].unit, mark);
+  return ps;
+}
+
+// The fitted parameters of a candidate for diagnosis.json: name, value, uncertainty, unit.
+Json ParametersJson(const CandidateOutcome& c) {
+  Json a = Json::array();
+  for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k) {
+    const auto& p = c.effect.parameters[k];
+    a.push_back({{"name", p.name}, {"value", JsonFigure(c.fit.x[k] * p.display)},
+                 {"uncertainty", JsonFigure(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN)},
+                 {"unit", p.unit}});
+  }
+  return a;
 }
 }  // namespace
 
@@ -513,13 +526,7 @@ std::string DiagnosisJson(const Diagnosis& d, const fs::path& folder) {
                {"bic", JsonFigure(ok ? c.bic : NAN)},
                {"delta_bic", JsonFigure(ok ? c.bic - d.candidates[d.decision.best].bic : NAN)},
                {"crossings", c.fit.evaluations}, {"seconds", JsonFigure(c.seconds)}, {"at_bound", c.fit.at_bound},
-               {"parameters", Json::array()}};
-    for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k) {
-      const auto& p = c.effect.parameters[k];
-      cj["parameters"].push_back({{"name", p.name}, {"value", JsonFigure(c.fit.x[k] * p.display)},
-                                  {"uncertainty", JsonFigure(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN)},
-                                  {"unit", p.unit}});
-    }
+               {"parameters", ParametersJson(c)}};
     if (!ok) cj["error"] = c.error;
     j["candidates"].push_back(std::move(cj));
   }
@@ -529,14 +536,7 @@ std::string DiagnosisJson(const Diagnosis& d, const fs::path& folder) {
   j["decision"] = d.decision.reason;
   if (d.decision.suggested >= 0) {
     const CandidateOutcome& c = d.candidates[d.decision.suggested];
-    Json sj = {{"effect", c.effect.name}, {"nrmse", JsonFigure(c.nrmse)}, {"parameters", Json::array()}};
-    for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k) {
-      const auto& p = c.effect.parameters[k];
-      sj["parameters"].push_back({{"name", p.name}, {"value", JsonFigure(c.fit.x[k] * p.display)},
-                                  {"uncertainty", JsonFigure(k < c.fit.sigma.size() ? c.fit.sigma[k] * p.display : NAN)},
-                                  {"unit", p.unit}});
-    }
-    j["suggested"] = std::move(sj);
+    j["suggested"] = {{"effect", c.effect.name}, {"nrmse", JsonFigure(c.nrmse)}, {"parameters", ParametersJson(c)}};
   }
   j["baseline_nrmse"] = JsonFigure(d.baseline_nrmse);
   j["final_nrmse"] = JsonFigure(d.final_nrmse);
@@ -617,10 +617,12 @@ void WriteDiagnosis(const Diagnosis& d, const OutputDir& out) {
                    100 * (d.final_nrmse / d.baseline_nrmse - 1));
   if (d.decision.suggested >= 0) {
     const CandidateOutcome& c = d.candidates[d.decision.suggested];
+    const std::string ps = ParameterText(c);
     r << fmt::format("**Suggested, not named: `{}`** — {}: NRMSE {:.4f} → {:.4f}, ΔBIC {:.0f} over none; the "
                      "improvement ({:.4f}) is below the floor for honest model-form differences, so it is not "
                      "named (`vbi run {}/overlay.toml` stays the model as it was).\n\n",
-                     c.effect.name, ParameterText(c), d.baseline_nrmse, c.nrmse, d.candidates.front().bic - c.bic,
+                     c.effect.name, ps.empty() ? "no parameter" : ps, d.baseline_nrmse, c.nrmse,
+                     d.candidates.front().bic - c.bic,
                      d.baseline_nrmse - c.nrmse, out.target().filename().string());
   }
   r << "## Evidence\n\n" << d.evidence << "\n\n";
@@ -628,12 +630,7 @@ void WriteDiagnosis(const Diagnosis& d, const OutputDir& out) {
                    d.samples, d.effective_samples, d.samples / std::max(1.0, d.effective_samples));
   r << "## Candidates\n\n| effect | parameters | NRMSE | BIC | ΔBIC | crossings | s |\n|---|---|---|---|---|---|---|\n";
   for (const auto& c : d.candidates) {
-    std::string ps;
-    for (std::size_t k = 0; k < c.effect.parameters.size() && k < c.fit.x.size(); ++k)
-      ps += fmt::format("{}{} = {:.4g} ± {:.2g} {}{}", k ? ", " : "", c.effect.parameters[k].name,
-                        c.fit.x[k] * c.effect.parameters[k].display,
-                        c.fit.sigma[k] * c.effect.parameters[k].display, c.effect.parameters[k].unit,
-                        c.fit.at_bound ? " (at bound)" : "");
+    const std::string ps = ParameterText(c, c.fit.at_bound ? " (at bound)" : "");
     if (!c.error.empty()) {
       r << fmt::format("| {} | failed: {} | | | | {} | {:.1f} |\n", c.effect.name, c.error, c.fit.evaluations, c.seconds);
       continue;

@@ -37,7 +37,7 @@ struct ResponseMetrics {
   /// value; its DAF is that location's); nullptr if the run has none.
   const ResponsePeak* Governing(const std::string& response) const;
   /// The location of the largest |static-crawl peak| (acceleration: the largest |peak|): a
-  /// choice that does not depend on the dynamics (vbi impact compares samples there).
+  /// choice that does not depend on the dynamics (a Monte Carlo study compares its samples there).
   const ResponsePeak* GoverningStatic(const std::string& response) const;
   /// A response at a location; nullptr if absent.
   const ResponsePeak* Find(const std::string& response, const std::string& location) const;

@@ -1,5 +1,5 @@
-// study_plugin.hpp — a study as a plug-in. A study (the IH-35 scale comparison, the
-// approach-bump answer, ...) is what an experiment asks of vbi beyond the generic crossing
+// study_plugin.hpp — a study as a plug-in. A study (a comparison with field measurements, an
+// answer read off a family of runs, ...) is what an experiment asks of vbi beyond the generic crossing
 // outputs: keys of its own in the experiment, data it checks before running, something it
 // observes in every run, files and a report section it writes. The generic layers (study/,
 // report/, the CLI) call studies only through this interface and never name one; the studies
@@ -36,21 +36,21 @@ struct StudySettings {
   virtual ~StudySettings() = default;
 };
 
-/// What a study keeps of one run (each study derives its own), e.g. wheel-load scale readings.
+/// What a study keeps of one run (each study derives its own), e.g. an instrument's readings.
 struct StudyRunResult {
   virtual ~StudyRunResult() = default;
 };
 
 /// What a study adds to the report.
 struct StudyReport {
-  std::string model_line;  ///< a bullet for "The model" ("- 9 wheel-load scales ..."), "" = none
+  std::string model_line;  ///< a bullet for "The model" (what the study adds to it), "" = none
   std::string section;     ///< Markdown after the girder responses, "" = none
 };
 
 class Study {
  public:
   virtual ~Study() = default;
-  /// The study's name ("ih35"): the key of its results in RunOutcome::study_results.
+  /// The study's name (its folder's): the key of its results in RunOutcome::study_results.
   virtual std::string_view name() const = 0;
   /// Its experiment keys (docs/reference.md, `vbi keys experiment`; kind "experiment").
   virtual std::vector<KeyTable> KeyTables() const { return {}; }
@@ -64,7 +64,7 @@ class Study {
                                                            const Crossing&, const TimeHistory&) const {
     return nullptr;
   }
-  /// Route stations [m] the per-run plots mark (the study's instruments), e.g. scale centres.
+  /// Route stations [m] the per-run plots mark (the study's instruments).
   virtual std::vector<double> RouteMarks(const StudySettings&) const { return {}; }
   /// Writes the study's files into `out` (not committed) after all runs.
   virtual StudyReport Write(const StudyModel&, const StudySettings&, const std::vector<RunOutcome>&,
